@@ -1,0 +1,26 @@
+# fivrs_add_test(NAME SOURCES ... LIBS ... [GUI])
+# GUI tests run under their own Xvfb (tests/run-with-xvfb.sh, xcb, llvmpipe); the others run
+# headless on Qt's offscreen platform.
+function(fivrs_add_test name)
+  cmake_parse_arguments(T "GUI" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE Qt6::Test ${T_LIBS})
+  target_include_directories(${name} PRIVATE ${FIVRS_SOURCE_DIR}/tests)
+  target_compile_definitions(${name} PRIVATE
+    FIVRS_SHARED_DATA_DIR="${FIVRS_SHARED_DATA_DIR}"
+    FIVRS_BASELINE_DIR="${FIVRS_SOURCE_DIR}/tests/baselines")
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  if(T_GUI)
+    add_test(NAME ${name} COMMAND ${FIVRS_SOURCE_DIR}/tests/run-with-xvfb.sh $<TARGET_FILE:${name}>)
+    set_tests_properties(${name} PROPERTIES LABELS gui)
+  else()
+    add_test(NAME ${name} COMMAND ${name})
+    set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+  endif()
+endfunction()
+
+add_subdirectory(core)
+add_subdirectory(io)
+add_subdirectory(vtk_ext)
+add_subdirectory(widgets)
+add_subdirectory(app)

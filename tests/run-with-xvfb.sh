@@ -1,0 +1,15 @@
+#!/bin/bash
+# Runs one command under its own Xvfb server with Mesa's llvmpipe, so GUI and render tests see the
+# same screen and renderer everywhere. -displayfd lets Xvfb pick a free display without races
+# between tests that ctest runs in parallel.
+set -u
+dir=$(mktemp -d /tmp/fivrs-xvfb.XXXXXX)
+Xvfb -displayfd 3 -screen 0 1280x1024x24 -nolisten tcp 3>"$dir/display" 2>"$dir/log" &
+xpid=$!
+for _ in $(seq 200); do [ -s "$dir/display" ] && break; sleep 0.05; done
+if [ ! -s "$dir/display" ]; then echo "error: Xvfb did not start: $(tail -3 "$dir/log")" >&2; kill $xpid 2>/dev/null; exit 1; fi
+export DISPLAY=":$(head -1 "$dir/display")"
+export QT_QPA_PLATFORM=xcb LIBGL_ALWAYS_SOFTWARE=1 GALLIUM_DRIVER=llvmpipe
+"$@"; rc=$?
+kill $xpid 2>/dev/null; wait $xpid 2>/dev/null; rm -rf "$dir"
+exit $rc

@@ -1,0 +1,8 @@
+# Qt widgets: the VTK bridge, the views and the dock panels (thin views on core models).
+add_library(fivrs_widgets STATIC
+  VtkBridgeWidget.cpp
+  View3DWidget.cpp
+  SliceView.cpp
+  SegmentsPanel.cpp
+  DataPanel.cpp)
+target_link_libraries(fivrs_widgets PUBLIC fivrs_core fivrs_vtk Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets)
