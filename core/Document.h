@@ -1,0 +1,66 @@
+#pragma once
+// What the workstation has open: data sets, the active one, the linked crosshair and the slice
+// display settings. Views and panels observe it; none of it knows about widgets, so it is
+// tested without a window.
+#include <QObject>
+#include <memory>
+#include <vector>
+
+#include "Dataset.h"
+#include "Property.h"
+#include "SliceDisplaySettings.h"
+
+namespace fivrs {
+
+class Document : public QObject {
+  Q_OBJECT
+ public:
+  explicit Document(QObject* parent = nullptr);
+  ~Document() override;
+
+  int datasetCount() const { return static_cast<int>(datasets_.size()); }
+  std::shared_ptr<Dataset> dataset(int index) const;
+  int activeIndex() const { return active_; }
+  std::shared_ptr<Dataset> activeDataset() const { return dataset(active_); }
+
+  // Adds and activates a data set; returns its index. Counts its segment voxels once.
+  int addDataset(std::shared_ptr<Dataset> dataset);
+  void closeDataset(int index);
+  void setActiveIndex(int index);
+
+  // Voxels per segment of a data set (segments() order), counted when it was added.
+  const std::vector<std::size_t>& segmentVoxelCounts(int datasetIndex) const;
+
+  // Segment edits on the active data set. Each emits segmentChanged once when something changed.
+  void setSegmentName(int segment, const std::string& name);
+  void setSegmentColor(int segment, const Color& color);
+  void setSegmentVisible2D(int segment, bool visible);
+  void setSegmentVisible3D(int segment, bool visible);
+  void setSegmentOpacity(int segment, double opacity);
+  void setSegmentCritical(int segment, bool critical);
+  int segmentCount() const;
+  const Segment* segment(int index) const;
+
+  // The linked crosshair in LPS mm: slice views show the slices through it; the 3D view marks it.
+  Property<Vec3> crosshair;
+  SliceDisplaySettings sliceDisplay;
+
+ signals:
+  void datasetsChanged();        // added, closed
+  void activeDatasetChanged();   // another data set is shown (or none)
+  void segmentChanged(int segment);  // an edit of one segment of the active data set
+
+ private:
+  Segment* mutableSegment(int index);
+  template <typename F> void editSegment(int index, F&& edit);
+  void resetViewStateFor(const Dataset& dataset);
+
+  struct Entry {
+    std::shared_ptr<Dataset> dataset;
+    std::vector<std::size_t> voxelCounts;
+  };
+  std::vector<Entry> datasets_;
+  int active_ = -1;
+};
+
+}  // namespace fivrs
