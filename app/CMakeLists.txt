@@ -1,0 +1,18 @@
+# The fronts: thin mains on the shared libraries.
+add_executable(fivrs-cli cli/main.cpp)
+target_link_libraries(fivrs-cli PRIVATE fivrs_io)
+
+# The main window is a library so tests drive it without starting the executable.
+add_library(fivrs_app STATIC
+  MainWindow.cpp MainWindow.h
+  AboutDialog.cpp AboutDialog.h)
+target_link_libraries(fivrs_app PUBLIC fivrs_io fivrs_widgets)
+target_compile_definitions(fivrs_app PRIVATE
+  FIVRS_VERSION="${PROJECT_VERSION}"
+  FIVRS_ITK_VERSION="${ITK_VERSION}"
+  FIVRS_DCMTK_VERSION="${DCMTK_VERSION}"
+  FIVRS_HDF5_VERSION="${HDF5_VERSION}")
+
+add_executable(fivrs main.cpp)
+target_link_libraries(fivrs PRIVATE fivrs_app)
+target_compile_definitions(fivrs PRIVATE FIVRS_VERSION="${PROJECT_VERSION}")

@@ -4,5 +4,7 @@ add_library(fivrs_widgets STATIC
   View3DWidget.cpp
   SliceView.cpp
   SegmentsPanel.cpp
-  DataPanel.cpp)
+  DataPanel.cpp
+  WindowLevelBar.cpp
+  Bind.h)
 target_link_libraries(fivrs_widgets PUBLIC fivrs_core fivrs_vtk Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets)

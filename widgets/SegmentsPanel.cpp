@@ -1,1 +1,100 @@
-// placeholder until written
+#include "SegmentsPanel.h"
+
+#include <QCheckBox>
+#include <QColorDialog>
+#include <QDoubleSpinBox>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QPushButton>
+#include <QSlider>
+#include <QStyledItemDelegate>
+#include <QTableView>
+#include <QVBoxLayout>
+
+#include "Bind.h"
+#include "core/Document.h"
+#include "core/SegmentTableModel.h"
+
+namespace fivrs {
+
+namespace {
+// Opacity is edited as 0.00..1.00 in steps of 0.05.
+class OpacityDelegate : public QStyledItemDelegate {
+ public:
+  using QStyledItemDelegate::QStyledItemDelegate;
+  QWidget* createEditor(QWidget* parent, const QStyleOptionViewItem&, const QModelIndex&) const override {
+    auto* spin = new QDoubleSpinBox(parent);
+    spin->setRange(0.0, 1.0);
+    spin->setSingleStep(0.05);
+    spin->setDecimals(2);
+    return spin;
+  }
+};
+}  // namespace
+
+SegmentsPanel::SegmentsPanel(Document* document, QWidget* parent)
+    : QWidget(parent), document_(document), model_(new SegmentTableModel(document, this)) {
+  setObjectName("segments-panel");
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(4, 4, 4, 4);
+
+  table_ = new QTableView(this);
+  table_->setModel(model_);
+  table_->setSelectionBehavior(QAbstractItemView::SelectRows);
+  table_->setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed);
+  table_->verticalHeader()->hide();
+  table_->verticalHeader()->setDefaultSectionSize(22);
+  table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  table_->horizontalHeader()->setSectionResizeMode(SegmentTableModel::Name, QHeaderView::Stretch);
+  table_->setItemDelegateForColumn(SegmentTableModel::Opacity, new OpacityDelegate(table_));
+  connect(table_, &QTableView::doubleClicked, this, [this](const QModelIndex& index) {
+    if (index.column() == SegmentTableModel::Color) editColor(index.row());
+  });
+  layout->addWidget(table_, 1);
+
+  auto* buttons = new QHBoxLayout;
+  auto* showAll = new QPushButton(tr("Show all"), this);
+  auto* hideAll = new QPushButton(tr("Hide all"), this);
+  connect(showAll, &QPushButton::clicked, this, [this] { setAllVisible(true); });
+  connect(hideAll, &QPushButton::clicked, this, [this] { setAllVisible(false); });
+  buttons->addWidget(showAll);
+  buttons->addWidget(hideAll);
+  buttons->addStretch(1);
+  layout->addLayout(buttons);
+
+  // Slice overlay: how labels are drawn over the intensities in the slice views.
+  auto* overlay = new QHBoxLayout;
+  auto* fill = new QCheckBox(tr("Fill"), this);
+  auto* outline = new QCheckBox(tr("Outline"), this);
+  auto* opacity = new QSlider(Qt::Horizontal, this);
+  opacity->setObjectName("overlay-opacity");
+  opacity->setRange(0, 100);
+  opacity->setToolTip(tr("Opacity of the label fill in the slice views"));
+  bind(fill, document_->sliceDisplay.overlayFill);
+  bind(outline, document_->sliceDisplay.overlayOutline);
+  bind(opacity, document_->sliceDisplay.overlayOpacity, 100.0);
+  overlay->addWidget(new QLabel(tr("Slice overlay:"), this));
+  overlay->addWidget(fill);
+  overlay->addWidget(outline);
+  overlay->addWidget(new QLabel(tr("opacity"), this));
+  overlay->addWidget(opacity, 1);
+  layout->addLayout(overlay);
+}
+
+void SegmentsPanel::editColor(int row) {
+  const Segment* s = document_->segment(row);
+  if (!s) return;
+  const QColor initial = QColor::fromRgbF(float(s->color.r), float(s->color.g), float(s->color.b));
+  const QColor c = QColorDialog::getColor(initial, this, tr("Colour of %1").arg(QString::fromStdString(s->name)));
+  if (c.isValid()) document_->setSegmentColor(row, {c.redF(), c.greenF(), c.blueF()});
+}
+
+void SegmentsPanel::setAllVisible(bool visible) {
+  for (int s = 0; s < document_->segmentCount(); ++s) {
+    document_->setSegmentVisible2D(s, visible);
+    document_->setSegmentVisible3D(s, visible);
+  }
+}
+
+}  // namespace fivrs

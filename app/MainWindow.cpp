@@ -1,0 +1,243 @@
+#include "MainWindow.h"
+
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QElapsedTimer>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QSettings>
+#include <QStatusBar>
+#include <QToolBar>
+
+#include "AboutDialog.h"
+#include "core/Document.h"
+#include "io/DataSource.h"
+#include "widgets/DataPanel.h"
+#include "widgets/SegmentsPanel.h"
+#include "widgets/SliceView.h"
+#include "widgets/View3DWidget.h"
+#include "widgets/WindowLevelBar.h"
+
+namespace fivrs {
+
+namespace {
+constexpr int kMaxRecent = 10;
+constexpr int kLayoutVersion = 1;  // bump when dock names change, so old layouts are ignored
+
+QDockWidget* makeDock(QMainWindow* window, const QString& title, const QString& name, QWidget* content) {
+  auto* dock = new QDockWidget(title, window);
+  dock->setObjectName(name);
+  dock->setWidget(content);
+  dock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable |
+                    QDockWidget::DockWidgetClosable);
+  return dock;
+}
+}  // namespace
+
+MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), document_(std::make_unique<Document>()) {
+  setWindowTitle(tr("FIVRS Workstation"));
+  setObjectName("fivrs-main-window");
+  setDockNestingEnabled(true);
+  buildDocks();
+  buildMenus();
+  wireViews();
+  defaultState_ = saveState(kLayoutVersion);
+  resize(1400, 900);
+  statusBar()->showMessage(tr("Ready"));
+}
+
+MainWindow::~MainWindow() {
+  // Views observe the document: take them down before it goes.
+  for (QDockWidget* d : docks()) delete d;
+}
+
+QList<QDockWidget*> MainWindow::docks() const { return findChildren<QDockWidget*>(QString(), Qt::FindDirectChildrenOnly); }
+
+QDockWidget* MainWindow::dock(const QString& objectName) const {
+  return findChild<QDockWidget*>(objectName, Qt::FindDirectChildrenOnly);
+}
+
+void MainWindow::buildDocks() {
+  // Every view is a dock so users can move, float, close and bring back each one; no central
+  // widget, so the docks share the whole window.
+  setCentralWidget(nullptr);
+  view3D_ = new View3DWidget(this);
+  slices_[0] = new SliceView(document_.get(), SliceOrientation::Axial, this);
+  slices_[1] = new SliceView(document_.get(), SliceOrientation::Coronal, this);
+  slices_[2] = new SliceView(document_.get(), SliceOrientation::Sagittal, this);
+  segments_ = new SegmentsPanel(document_.get(), this);
+  data_ = new DataPanel(document_.get(), this);
+  connect(data_, &DataPanel::openRequested, this, &MainWindow::openWithDialog);
+
+  QDockWidget* d3 = makeDock(this, tr("3D view"), "dock-3d", view3D_);
+  QDockWidget* dAx = makeDock(this, tr("Axial"), "dock-axial", slices_[0]);
+  QDockWidget* dCo = makeDock(this, tr("Coronal"), "dock-coronal", slices_[1]);
+  QDockWidget* dSa = makeDock(this, tr("Sagittal"), "dock-sagittal", slices_[2]);
+  QDockWidget* dSeg = makeDock(this, tr("Segments"), "dock-segments", segments_);
+  QDockWidget* dData = makeDock(this, tr("Data"), "dock-data", data_);
+
+  // Slicer's "four-up": 3D top left, axial top right, coronal bottom left, sagittal bottom
+  // right; panels on the left.
+  addDockWidget(Qt::LeftDockWidgetArea, dData);
+  addDockWidget(Qt::LeftDockWidgetArea, dSeg);
+  splitDockWidget(dData, dSeg, Qt::Vertical);
+  addDockWidget(Qt::RightDockWidgetArea, d3);
+  splitDockWidget(d3, dAx, Qt::Horizontal);
+  splitDockWidget(d3, dCo, Qt::Vertical);
+  splitDockWidget(dAx, dSa, Qt::Vertical);
+  resizeDocks({dData, d3}, {380, 1000}, Qt::Horizontal);
+  resizeDocks({dData, dSeg}, {160, 600}, Qt::Vertical);
+
+  auto* toolbar = addToolBar(tr("Slice display"));
+  toolbar->setObjectName("toolbar-slice-display");
+  toolbar->addWidget(new WindowLevelBar(document_.get(), toolbar));
+}
+
+void MainWindow::buildMenus() {
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  file->addAction(tr("&Open..."), QKeySequence::Open, this, &MainWindow::openWithDialog);
+  QMenu* demo = file->addMenu(tr("Open &demo"));
+  for (const char* spacing : {"0.2", "0.1"}) {
+    const QString uri = spacing == QString("0.2") ? "demo:temporal-bone" : QString("demo:temporal-bone?spacing=%1").arg(spacing);
+    demo->addAction(tr("Temporal bone (%1 mm voxels)").arg(spacing), this, [this, uri] {
+      QString error;
+      if (!openPath(uri, &error)) QMessageBox::warning(this, tr("Open demo"), error);
+    });
+  }
+  recentMenu_ = file->addMenu(tr("Open &recent"));
+  rebuildRecentMenu();
+  file->addSeparator();
+  file->addAction(tr("Save &screenshot..."), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S), this,
+                  &MainWindow::saveScreenshotWithDialog);
+  file->addSeparator();
+  file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+
+  viewMenu_ = menuBar()->addMenu(tr("&View"));
+  for (QDockWidget* d : docks()) viewMenu_->addAction(d->toggleViewAction());
+  viewMenu_->addSeparator();
+  viewMenu_->addAction(tr("Reset 3D &camera"), this, [this] { view3D_->resetCamera(); view3D_->render(); });
+  viewMenu_->addAction(tr("Reset &layout"), this, &MainWindow::resetLayout);
+
+  QMenu* help = menuBar()->addMenu(tr("&Help"));
+  help->addAction(tr("&Keyboard and mouse"), QKeySequence::HelpContents, this, &MainWindow::showShortcuts);
+  help->addAction(tr("&About FIVRS Workstation"), this, [this] { AboutDialog(this).exec(); });
+}
+
+void MainWindow::wireViews() {
+  Document* doc = document_.get();
+  connect(doc, &Document::activeDatasetChanged, this, [this, doc] {
+    auto d = doc->activeDataset();
+    view3D_->setDataset(d);
+    if (d) view3D_->setCrosshair(doc->crosshair.get());
+    view3D_->render();
+    setWindowTitle(d ? tr("FIVRS Workstation - %1").arg(QString::fromStdString(d->name)) : tr("FIVRS Workstation"));
+  });
+  connect(doc, &Document::segmentChanged, this, [this] {
+    view3D_->updateSegmentAppearance();
+    view3D_->render();
+  });
+  doc->crosshair.observe([this](const Vec3& p) {
+    view3D_->setCrosshair(p);
+    view3D_->render();
+  });
+}
+
+bool MainWindow::openPath(const QString& path, QString* error) {
+  QElapsedTimer timer;
+  timer.start();
+  QApplication::setOverrideCursor(Qt::WaitCursor);
+  const LoadResult result = loadDataSource(path.toStdString());
+  QApplication::restoreOverrideCursor();
+  if (!result.ok()) {
+    if (error) *error = QString::fromStdString(result.error.empty() ? "no volume found in " + result.path : result.error);
+    return false;
+  }
+  for (const auto& d : result.datasets) document_->addDataset(d);
+  addRecent(path);
+  QString message = tr("Loaded %1 in %2 s").arg(path).arg(timer.elapsed() / 1000.0, 0, 'f', 2);
+  if (!result.rejected.empty()) message += tr("; %1 input(s) rejected").arg(result.rejected.size());
+  statusBar()->showMessage(message, 10000);
+  return true;
+}
+
+void MainWindow::openWithDialog() {
+  const QString path = QFileDialog::getOpenFileName(
+      this, tr("Open scan or segmentation"), QString(),
+      tr("Scans (*.nrrd *.nhdr *.seg.nrrd *.nii *.nii.gz *.yaml *.dcm DICOMDIR);;All files (*)"));
+  if (path.isEmpty()) return;
+  QString error;
+  if (!openPath(path, &error)) QMessageBox::warning(this, tr("Open"), error);
+}
+
+void MainWindow::saveScreenshotWithDialog() {
+  const QString path = QFileDialog::getSaveFileName(this, tr("Save screenshot"), "fivrs.png", tr("PNG image (*.png)"));
+  if (path.isEmpty()) return;
+  if (!grab().save(path)) QMessageBox::warning(this, tr("Screenshot"), tr("Could not write %1: check the folder is writable.").arg(path));
+}
+
+QStringList MainWindow::recentPaths() const { return QSettings().value("recent/paths").toStringList(); }
+
+void MainWindow::addRecent(const QString& path) {
+  QStringList paths = recentPaths();
+  paths.removeAll(path);
+  paths.prepend(path);
+  while (paths.size() > kMaxRecent) paths.removeLast();
+  QSettings().setValue("recent/paths", paths);
+  rebuildRecentMenu();
+}
+
+void MainWindow::rebuildRecentMenu() {
+  recentMenu_->clear();
+  const QStringList paths = recentPaths();
+  for (const QString& p : paths) {
+    recentMenu_->addAction(p, this, [this, p] {
+      QString error;
+      if (!openPath(p, &error)) QMessageBox::warning(this, tr("Open recent"), error);
+    });
+  }
+  recentMenu_->setEnabled(!paths.isEmpty());
+}
+
+void MainWindow::resetLayout() {
+  for (QDockWidget* d : docks()) d->setFloating(false);
+  restoreState(defaultState_, kLayoutVersion);
+  for (QDockWidget* d : docks()) d->show();
+}
+
+void MainWindow::saveLayoutSettings() const {
+  QSettings s;
+  s.setValue("layout/state", saveState(kLayoutVersion));
+  s.setValue("layout/geometry", saveGeometry());
+}
+
+void MainWindow::restoreLayoutSettings() {
+  QSettings s;
+  if (s.contains("layout/geometry")) restoreGeometry(s.value("layout/geometry").toByteArray());
+  if (s.contains("layout/state")) restoreState(s.value("layout/state").toByteArray(), kLayoutVersion);
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  saveLayoutSettings();
+  QMainWindow::closeEvent(event);
+}
+
+void MainWindow::showShortcuts() {
+  QMessageBox::information(this, tr("Keyboard and mouse"), tr(
+      "<b>Slice views</b><br>"
+      "Left click / drag: move the crosshair (all views follow)<br>"
+      "Mouse wheel, Up/Down: next/previous slice; PageUp/PageDown: 10 % of the slices<br>"
+      "Right drag: window (left/right) and level (up/down)<br>"
+      "Ctrl + wheel: zoom; middle drag: pan; R: reset zoom<br><br>"
+      "<b>3D view</b><br>"
+      "Left drag: rotate; Shift + left drag or middle drag: pan; wheel or right drag: zoom<br>"
+      "R: reset the camera (anterior view, superior up)<br><br>"
+      "<b>Segments panel</b><br>"
+      "Tick 2D / 3D to show or hide; double-click a colour, name or opacity to edit it<br><br>"
+      "<b>Window</b><br>"
+      "Ctrl+O open, Ctrl+Shift+S screenshot, Ctrl+Q quit; View menu: bring back closed docks, reset layout"));
+}
+
+}  // namespace fivrs

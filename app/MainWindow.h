@@ -1,0 +1,66 @@
+#pragma once
+// The workstation window: dockable views and panels on one Document, menus, persisted layout.
+#include <QMainWindow>
+#include <QStringList>
+#include <memory>
+
+#include "core/SliceImager.h"
+
+class QDockWidget;
+class QMenu;
+
+namespace fivrs {
+
+class Document;
+class SliceView;
+class View3DWidget;
+class SegmentsPanel;
+class DataPanel;
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+ public:
+  explicit MainWindow(QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  Document* document() const { return document_.get(); }
+  View3DWidget* view3D() const { return view3D_; }
+  SliceView* sliceView(SliceOrientation o) const { return slices_[static_cast<int>(o)]; }
+  SegmentsPanel* segmentsPanel() const { return segments_; }
+  QDockWidget* dock(const QString& objectName) const;
+  QList<QDockWidget*> docks() const;
+
+  // Loads PATH (file, folder or demo URI) and shows it; on failure returns false with a
+  // user-readable *error and changes nothing.
+  bool openPath(const QString& path, QString* error);
+  QStringList recentPaths() const;
+
+  void resetLayout();
+  // Dock arrangement and window geometry, as persisted in QSettings.
+  void saveLayoutSettings() const;
+  void restoreLayoutSettings();
+
+ protected:
+  void closeEvent(QCloseEvent* event) override;
+
+ private:
+  void buildDocks();
+  void buildMenus();
+  void wireViews();
+  void openWithDialog();
+  void saveScreenshotWithDialog();
+  void addRecent(const QString& path);
+  void rebuildRecentMenu();
+  void showShortcuts();
+
+  std::unique_ptr<Document> document_;
+  View3DWidget* view3D_ = nullptr;
+  SliceView* slices_[3] = {nullptr, nullptr, nullptr};
+  SegmentsPanel* segments_ = nullptr;
+  DataPanel* data_ = nullptr;
+  QMenu* recentMenu_ = nullptr;
+  QMenu* viewMenu_ = nullptr;
+  QByteArray defaultState_;
+};
+
+}  // namespace fivrs

@@ -1,0 +1,32 @@
+#pragma once
+// The figures fivrs-bench reports (INTERFACES.md): each a named measurement with its unit, which
+// direction is better, and a note saying what was measured against which peer.
+#include <QString>
+#include <functional>
+#include <optional>
+#include <vector>
+
+namespace fivrs::bench {
+
+struct Figure {
+  std::optional<double> value;  // empty when it could not be measured here (note says why)
+  QString unit;
+  QString better;  // "lower" or "higher"
+  QString note;
+};
+
+struct Benchmark {
+  QString name;
+  std::function<Figure()> run;
+};
+
+// Registered by each bench_*.cpp; main() runs those matching --filter.
+std::vector<Benchmark>& registry();
+struct Register {
+  Register(const QString& name, std::function<Figure()> run) { registry().push_back({name, std::move(run)}); }
+};
+
+double median(std::vector<double> v);
+double percentile(std::vector<double> v, double p);
+
+}  // namespace fivrs::bench

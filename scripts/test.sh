@@ -1,0 +1,15 @@
+#!/bin/bash
+# Installs what is needed, builds, and runs the whole test suite (ctest), then the same suite
+# under AddressSanitizer + UndefinedBehaviorSanitizer. .ci/run runs exactly this.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/install-deps.sh
+jobs=$(nproc)
+cmake --preset default
+cmake --build --preset default -j "$jobs"
+ctest --preset default -j "$jobs"
+if [ "${FIVRS_SKIP_ASAN:-0}" != 1 ]; then
+  cmake --preset asan
+  cmake --build --preset asan -j "$jobs"
+  ctest --preset asan -j "$jobs"
+fi

@@ -1,0 +1,56 @@
+#pragma once
+// One slice view (axial, coronal or sagittal) of the Document's active data set: a slider and a
+// canvas. The slice shown is the one through the document's crosshair, so every view follows a
+// click in any other. Wheel or slider scrolls, left click/drag moves the crosshair, right drag
+// sets window/level, Ctrl+wheel zooms, middle drag pans.
+#include <QImage>
+#include <QWidget>
+#include <memory>
+
+#include "core/SliceImager.h"
+
+class QLabel;
+class QSlider;
+
+namespace fivrs {
+
+class Document;
+class SliceCanvas;
+
+class SliceView : public QWidget {
+  Q_OBJECT
+ public:
+  SliceView(Document* document, SliceOrientation orientation, QWidget* parent = nullptr);
+  ~SliceView() override;
+
+  SliceOrientation orientation() const { return orientation_; }
+  int sliceIndex() const;   // along axes().normal, -1 without data
+  int sliceCount() const;
+  const SliceAxes& axes() const { return axes_; }
+  void setSliceIndex(int slice);  // moves the crosshair along the view normal
+
+  // The slice pixels as last rendered (for tests and benchmarks).
+  const SliceImage& sliceImage() const { return image_; }
+  // The canvas, where clicks land and pixels are painted (for tests).
+  QWidget* canvas() const;
+  // Widget position of a voxel's centre, for tests that click on known voxels.
+  QPointF canvasPositionOfVoxel(const Index3& ijk) const;
+
+ private:
+  friend class SliceCanvas;
+  void onDatasetChanged();
+  void refresh();  // re-render the slice pixels, then repaint
+  void syncSlider();
+  QString readout(const Index3& ijk) const;
+
+  Document* document_;
+  SliceOrientation orientation_;
+  SliceAxes axes_;
+  SliceImage image_;
+  int renderedSlice_ = -1;
+  QSlider* slider_ = nullptr;
+  QLabel* title_ = nullptr;
+  SliceCanvas* canvas_ = nullptr;
+};
+
+}  // namespace fivrs
