@@ -1,5 +1,10 @@
 # Readers, writers and data sources. No VTK, no widgets. Each format family is its own library.
+# Shared by the readers: memory checks before allocating.
+add_library(fivrs_io_common STATIC MemoryGuard.cpp)
+target_link_libraries(fivrs_io_common PUBLIC fivrs_core)
+
 add_subdirectory(nrrd)
+add_subdirectory(adf)
 add_subdirectory(dicom)
 
 add_library(fivrs_io STATIC
@@ -7,4 +12,4 @@ add_library(fivrs_io STATIC
   DataSource.cpp
   InfoJson.cpp
   Sha256.cpp)
-target_link_libraries(fivrs_io PUBLIC fivrs_core fivrs_io_nrrd fivrs_io_dicom PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(fivrs_io PUBLIC fivrs_core fivrs_io_common fivrs_io_nrrd fivrs_io_dicom fivrs_io_adf PRIVATE nlohmann_json::nlohmann_json)

@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "DemoTemporalBone.h"
+#include "adf/AdfStorage.h"
 
 namespace fivrs {
 
@@ -10,7 +11,7 @@ namespace {
 std::string lowerExtension(const std::string& path) {
   std::string name = std::filesystem::path(path).filename().string();
   for (auto& c : name) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  for (const char* ext : {".seg.nrrd", ".nii.gz", ".nrrd", ".nhdr", ".nii", ".yaml", ".dcm"})
+  for (const char* ext : {".seg.nrrd", ".nii.gz", ".nrrd", ".nhdr", ".nii", ".yaml", ".yml", ".dcm"})
     if (name.size() >= std::char_traits<char>::length(ext) &&
         name.compare(name.size() - std::char_traits<char>::length(ext), std::string::npos, ext) == 0)
       return ext;
@@ -38,6 +39,7 @@ LoadResult loadDataSource(const std::string& path, const LoadOptions& /*options*
     return r;
   }
   const std::string ext = lowerExtension(path);
+  if (ext == ".yaml" || ext == ".yml") return readAdf(path);
   // Scan import (DICOM, NRRD, seg.nrrd, NIfTI, ADF PNG stacks) is its own piece of work; until
   // it lands, say so plainly instead of guessing at the bytes.
   r.error = "cannot read '" + path + "'" + (ext.empty() ? std::string() : " (" + ext + ")") +

@@ -1,0 +1,271 @@
+#include "AdfStorage.h"
+
+#include <QImage>
+#include <QImageReader>
+#include <array>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <yaml-cpp/yaml.h>
+
+#include "ColorTable.h"
+#include "io/MemoryGuard.h"
+
+namespace fs = std::filesystem;
+
+namespace fivrs {
+
+namespace {
+
+using Rgba = std::array<uint8_t, 4>;
+
+struct AdfVolume {
+  std::string name;
+  fs::path imageDir;
+  std::string prefix, format;
+  int count = 0;
+  Vec3 dimensionsM{0, 0, 0};
+};
+
+// The first VOLUME block named in `volumes:`; throws with a message naming the missing key.
+AdfVolume parseAdf(const std::string& yamlPath) {
+  const YAML::Node root = YAML::LoadFile(yamlPath);
+  const YAML::Node volumes = root["volumes"];
+  if (!volumes || !volumes.IsSequence() || volumes.size() == 0)
+    throw std::runtime_error("no 'volumes:' list; an ADF volume file names its volumes there");
+  const std::string key = volumes[0].as<std::string>();
+  const YAML::Node v = root[key];
+  if (!v) throw std::runtime_error("'volumes:' names '" + key + "' but there is no such block");
+  AdfVolume a;
+  a.name = v["name"] ? v["name"].as<std::string>() : key;
+  const YAML::Node images = v["images"];
+  if (!images) throw std::runtime_error("volume '" + key + "' has no 'images:' block (only PNG/JPG stacks are supported)");
+  for (const char* k : {"path", "prefix", "format", "count"})
+    if (!images[k]) throw std::runtime_error(std::string("volume '") + key + "' images lack '" + k + "'");
+  a.imageDir = fs::path(yamlPath).parent_path() / images["path"].as<std::string>();
+  a.prefix = images["prefix"].as<std::string>();
+  a.format = images["format"].as<std::string>();
+  a.count = images["count"].as<int>();
+  const YAML::Node d = v["dimensions"];
+  if (!d || !d["x"] || !d["y"] || !d["z"]) throw std::runtime_error("volume '" + key + "' has no 'dimensions: {x, y, z}' (metres)");
+  a.dimensionsM = {d["x"].as<double>(), d["y"].as<double>(), d["z"].as<double>()};
+  for (double m : a.dimensionsM)
+    if (!(m > 0) || m > 10) throw std::runtime_error("volume '" + key + "' dimensions must be positive metres (got " + std::to_string(m) + ")");
+  return a;
+}
+
+fs::path slicePath(const AdfVolume& a, int index) {
+  return a.imageDir / (a.prefix + std::to_string(index) + "." + a.format);
+}
+
+std::optional<ColorTable> findColorTable(const fs::path& yamlDir, std::vector<Warning>* warnings) {
+  for (const fs::path& dir : {yamlDir, yamlDir.parent_path()}) {
+    const fs::path p = dir / "labels.json";
+    std::error_code ec;
+    if (!fs::exists(p, ec)) continue;
+    std::string error;
+    auto table = ColorTable::read(p.string(), &error);
+    if (table) return table;
+    warnings->push_back({"color-table", "colour table ignored: " + error});
+  }
+  return std::nullopt;
+}
+
+Color toColor(const Rgba& c) { return {c[0] / 255.0, c[1] / 255.0, c[2] / 255.0}; }
+
+// A table entry's label: its stored value, else its rank among the opaque entries (FIVRS tables
+// list "Empty/air" first, so Bone becomes 1).
+int tableLabel(const ColorTable& t, std::size_t entry) {
+  if (t.entries()[entry].labelValue > 0) return t.entries()[entry].labelValue;
+  int rank = 0;
+  for (std::size_t i = 0; i <= entry; ++i) rank += t.entries()[i].rgba[3] > 0 ? 1 : 0;
+  return rank;
+}
+
+}  // namespace
+
+bool isAdfYaml(const std::string& path) {
+  const std::string ext = fs::path(path).extension().string();
+  return ext == ".yaml" || ext == ".yml" || ext == ".adf";
+}
+
+LoadResult readAdf(const std::string& yamlPath) {
+  LoadResult r;
+  r.path = yamlPath;
+  r.format = "adf-png";
+  AdfVolume a;
+  try {
+    a = parseAdf(yamlPath);
+  } catch (const std::exception& e) {
+    r.error = yamlPath + ": not a readable ADF volume file: " + e.what();
+    return r;
+  }
+  // Slices 0.. until the first missing index, at most `count` (see the header comment).
+  int slices = 0;
+  std::error_code ec;
+  while (slices < std::max(a.count, 0) && fs::exists(slicePath(a, slices), ec)) ++slices;
+  if (slices == 0) {
+    r.error = yamlPath + ": no slice images found (expected " + slicePath(a, 0).string() + "); check 'images: path/prefix/format'";
+    return r;
+  }
+  QImageReader first(QString::fromStdString(slicePath(a, 0).string()));
+  const QSize size = first.size();
+  if (!size.isValid()) {
+    r.error = slicePath(a, 0).string() + ": cannot read the image (" + first.errorString().toStdString() + ")";
+    return r;
+  }
+  ImageGeometry g;
+  g.dims = {size.width(), size.height(), slices};
+  for (int k = 0; k < 3; ++k) g.spacing[k] = a.dimensionsM[k] * 1000.0 / g.dims[k];
+  std::string memoryError;
+  if (!checkAllocation(g.voxelCount() * 2, yamlPath, &memoryError)) {
+    r.error = memoryError;
+    return r;
+  }
+
+  auto d = std::make_shared<Dataset>();
+  d->id = fs::path(yamlPath).filename().string();
+  d->name = a.name;
+  d->description = "FIVRS/AMBF volume " + a.name + " (" + std::to_string(slices) + " " + a.format + " slices)";
+  d->modality = "SEG";
+  d->sourcePath = yamlPath;
+  d->format = "adf-png";
+  d->image = std::make_shared<Volume>(g, ScalarType::UInt8);
+  d->warnings.push_back({"no-geometry", "ADF volumes have no patient position or orientation: axes taken as L, P, S "
+                                        "with the origin at the first voxel"});
+  const auto table = findColorTable(fs::path(yamlPath).parent_path(), &d->warnings);
+
+  std::map<Rgba, int> labelOf;       // colour -> label value
+  std::map<int, std::size_t> segmentOf;  // label value -> index in segments
+  std::vector<Segment> segments;
+  std::size_t merged = 0;
+  int nextFreeLabel = 1;
+  if (table)
+    for (std::size_t e = 0; e < table->entries().size(); ++e) nextFreeLabel = std::max(nextFreeLabel, tableLabel(*table, e) + 1);
+  auto labelFor = [&](const Rgba& c) -> int {
+    if (auto it = labelOf.find(c); it != labelOf.end()) return it->second;
+    int entry = table ? table->find(c) : -1;
+    if (entry < 0 && table && c[3] >= 250) {
+      entry = table->nearest(c, 48.0);
+      if (entry >= 0) ++merged;
+    }
+    Segment s;
+    if (entry >= 0) {
+      const ColorTableEntry& e = table->entries()[static_cast<std::size_t>(entry)];
+      s.name = e.name;
+      s.color = toColor(e.rgba);
+      s.labelValue = tableLabel(*table, static_cast<std::size_t>(entry));
+    } else {
+      char hex[16];
+      std::snprintf(hex, sizeof hex, "%02x%02x%02x", c[0], c[1], c[2]);
+      s.name = std::string("Segment_") + hex;
+      s.color = toColor(c);
+      s.labelValue = nextFreeLabel++;
+    }
+    if (s.labelValue < 1 || s.labelValue > 255) throw std::runtime_error("more than 255 distinct colours: not a label stack");
+    if (!segmentOf.count(s.labelValue)) {  // a near-duplicate shares its named colour's segment
+      s.id = "Segment_" + std::to_string(s.labelValue);
+      s.critical = isCriticalByDefault(s.name);
+      segmentOf[s.labelValue] = segments.size();
+      segments.push_back(s);
+    }
+    return labelOf[c] = s.labelValue;
+  };
+
+  uint8_t* out = d->image->data<uint8_t>();
+  try {
+    for (int k = 0; k < slices; ++k) {
+      const std::string file = slicePath(a, k).string();
+      QImage img(QString::fromStdString(file));
+      if (img.isNull()) throw std::runtime_error(file + ": cannot decode the image");
+      if (img.size() != size)
+        throw std::runtime_error(file + " is " + std::to_string(img.width()) + "x" + std::to_string(img.height()) +
+                                 ", slice 0 is " + std::to_string(size.width()) + "x" + std::to_string(size.height()));
+      img = img.convertToFormat(QImage::Format_ARGB32);
+      for (int j = 0; j < size.height(); ++j) {
+        const QRgb* row = reinterpret_cast<const QRgb*>(img.constScanLine(j));
+        uint8_t* dst = out + g.linearIndex(0, j, k);
+        for (int i = 0; i < size.width(); ++i) {
+          const Rgba c{uint8_t(qRed(row[i])), uint8_t(qGreen(row[i])), uint8_t(qBlue(row[i])), uint8_t(qAlpha(row[i]))};
+          dst[i] = c[3] == 0 ? 0 : static_cast<uint8_t>(labelFor(c));
+        }
+      }
+    }
+  } catch (const std::exception& e) {
+    r.error = std::string(e.what()) + "; the stack is damaged or not a FIVRS label stack";
+    return r;
+  }
+  if (merged > 0)
+    d->warnings.push_back({"merged-colors", std::to_string(merged) + " near-duplicate colour(s) joined the closest named segment"});
+  std::sort(segments.begin(), segments.end(), [](const Segment& x, const Segment& y) { return x.labelValue < y.labelValue; });
+  d->segmentation = std::make_shared<Segmentation>(g, 1);
+  d->segmentation->layer(0).bytes() = d->image->bytes();
+  d->segmentation->segments() = segments;
+  r.datasets.push_back(d);
+  return r;
+}
+
+bool writeAdf(const Dataset& dataset, const std::string& yamlPath, std::string* error) {
+  auto fail = [&](const std::string& m) { if (error) *error = m; return false; };
+  if (!dataset.segmentation) return fail(yamlPath + ": the FIVRS format stores segmentations only; '" + dataset.name + "' has none");
+  const Segmentation& seg = *dataset.segmentation;
+  const ImageGeometry& g = seg.geometry();
+  const fs::path yaml(yamlPath);
+  const std::string stem = yaml.stem().string();
+  const std::string sliceDirName = stem + "_slices";
+  const fs::path sliceDir = yaml.parent_path() / sliceDirName;
+  std::error_code ec;
+  fs::create_directories(sliceDir, ec);
+  if (ec) return fail(sliceDir.string() + ": cannot create the slice folder (" + ec.message() + ")");
+
+  // Colour is the only identity in a PNG stack: give segments that share a colour distinct ones.
+  ColorTable table;
+  std::map<std::pair<int, int>, QRgb> colourOf;  // (layer, label) -> ARGB
+  std::map<QRgb, int> used;
+  for (const Segment& s : seg.segments()) {
+    int r = int(std::lround(s.color.r * 255)), gr = int(std::lround(s.color.g * 255)), b = int(std::lround(s.color.b * 255));
+    QRgb c = qRgba(r, gr, b, 255);
+    while (used.count(c)) c = qRgba(r, gr, b = (b + 1) % 256, 255);
+    used[c] = 1;
+    colourOf[{s.layer, s.labelValue}] = c;
+    table.entries().push_back({s.name, {uint8_t(qRed(c)), uint8_t(qGreen(c)), uint8_t(qBlue(c)), 255}, s.labelValue});
+  }
+  QImage slice(g.dims[0], g.dims[1], QImage::Format_ARGB32);
+  for (int k = 0; k < g.dims[2]; ++k) {
+    slice.fill(0);
+    for (int l = 0; l < seg.layerCount(); ++l) {  // later layers on top, as the views draw them
+      const uint8_t* labels = seg.layer(l).data<uint8_t>();
+      for (int j = 0; j < g.dims[1]; ++j) {
+        QRgb* row = reinterpret_cast<QRgb*>(slice.scanLine(j));
+        const uint8_t* src = labels + g.linearIndex(0, j, k);
+        for (int i = 0; i < g.dims[0]; ++i)
+          if (src[i]) if (auto it = colourOf.find({l, src[i]}); it != colourOf.end()) row[i] = it->second;
+      }
+    }
+    const fs::path file = sliceDir / ("plane" + std::to_string(k) + ".png");
+    if (!slice.save(QString::fromStdString(file.string()), "PNG")) return fail(file.string() + ": cannot write the slice; check free space and permissions");
+  }
+  if (!table.write((yaml.parent_path() / "labels.json").string(), error)) return false;
+
+  std::string name = dataset.name.empty() ? stem : dataset.name;
+  for (char& c : name) if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  std::ofstream out(yamlPath);
+  out << "# AMBF Version: (0.1)\n# Written by the FIVRS Workstation from " << dataset.sourcePath << "\n"
+      << "bodies: []\njoints: []\nvolumes: [VOLUME " << name << "]\n"
+      << "high resolution path: ./meshes/high_res/\nlow resolution path: ./meshes/low_res/\n"
+      << "ignore inter-collision: true\nnamespace: /ambf/env/\n\n"
+      << "VOLUME " << name << ":\n  name: " << name << "\n"
+      << "  location:\n    position: {x: 0.0, y: 0.0, z: 0.0}\n    orientation: {r: 0.0, p: 0.0, y: 0.0}\n"
+      << "  scale: 1.0\n";
+  out.precision(9);
+  out << "  dimensions: {x: " << g.dims[0] * g.spacing[0] / 1000.0 << ", y: " << g.dims[1] * g.spacing[1] / 1000.0
+      << ", z: " << g.dims[2] * g.spacing[2] / 1000.0 << "}\n"
+      << "  images:\n    path: ./" << sliceDirName << "/\n    prefix: plane\n    format: png\n    count: " << g.dims[2] << "\n"
+      << "  shaders:\n    path: ./shaders/volume/\n    vertex: shader.vs\n    fragment: shader.fs\n";
+  if (!out) return fail(yamlPath + ": cannot write the ADF file; check free space and permissions");
+  return true;
+}
+
+}  // namespace fivrs

@@ -1,0 +1,25 @@
+#pragma once
+// FIVRS / AMBF volumes: an ADF YAML file describing a stack of RGBA PNG (or JPG) slices, one
+// colour per anatomical structure, with the volume's physical size in metres.
+//
+// Reading: slices are `<path>/<prefix><index>.<format>` with an UNPADDED index from 0. `count` is
+// an upper bound, as the simulator treats it (ear3_171 says 512 and ships 169 slices): slices
+// are read from 0 until the first missing index. Each distinct opaque colour is a segment; names
+// and label values come from a colour table (labels.json) in the YAML's folder or its parent
+// when there is one. Near-duplicate colours (alpha 254 artefacts of the FIVRS conversion) join
+// the closest named colour. ADF has no patient frame: the axes are taken as L, P, S with the
+// origin at the first voxel, and the volume carries a `no-geometry` warning saying so.
+//
+// Writing: the PNG stack, the YAML and a labels.json with names, colours and label values, so
+// the simulator can load the anatomy and this reader gets the names back.
+#include <string>
+
+#include "io/DataSource.h"
+
+namespace fivrs {
+
+bool isAdfYaml(const std::string& path);
+LoadResult readAdf(const std::string& yamlPath);
+bool writeAdf(const Dataset& dataset, const std::string& yamlPath, std::string* error);
+
+}  // namespace fivrs

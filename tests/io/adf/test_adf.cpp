@@ -1,0 +1,128 @@
+// FIVRS/AMBF ADF volumes: the real ear3_171 stack loads with the right geometry and segments;
+// export round-trips; damaged inputs get clear errors.
+#include <QImage>
+#include <QTemporaryDir>
+#include <QtTest>
+#include <fstream>
+
+#include "io/adf/AdfStorage.h"
+#include "support/SyntheticDataset.h"
+
+using namespace fivrs;
+
+namespace {
+const std::string kEar3 = std::string(FIVRS_SHARED_DATA_DIR) + "/fivrs-ear3-171/ADF/volume_171.yaml";
+
+const Segment* findSegment(const Dataset& d, const std::string& name) {
+  for (const Segment& s : d.segmentation->segments())
+    if (s.name == name) return &s;
+  return nullptr;
+}
+
+void writeText(const QString& path, const std::string& text) {
+  std::ofstream(path.toStdString()) << text;
+}
+
+std::string adfYaml(const std::string& path, int count, const std::string& dims = "{x: 0.004, y: 0.003, z: 0.002}") {
+  return "volumes: [VOLUME v]\nVOLUME v:\n  name: v\n  dimensions: " + dims +
+         "\n  images:\n    path: " + path + "\n    prefix: s\n    format: png\n    count: " + std::to_string(count) + "\n";
+}
+}  // namespace
+
+class TestAdf : public QObject {
+  Q_OBJECT
+ private slots:
+  void ear3LoadsWithFivrsGeometryAndNames() {
+    const LoadResult r = readAdf(kEar3);
+    QVERIFY2(r.ok(), r.error.c_str());
+    QCOMPARE(r.format, std::string("adf-png"));
+    const Dataset& d = *r.datasets.at(0);
+    // labels.json beside the data: 171 x 171 x 169, spacing 0.287735 x 0.287735 x 0.286893 mm.
+    QCOMPARE(d.geometry().dims, (Index3{171, 171, 169}));
+    QVERIFY(qAbs(d.geometry().spacing[0] - 0.287735) < 1e-5);
+    QVERIFY(qAbs(d.geometry().spacing[2] - 0.286893) < 1e-5);
+    QVERIFY(d.segmentation->segments().size() >= 16);
+    const auto counts = d.segmentation->voxelCounts();
+    const auto& segs = d.segmentation->segments();
+    // Counts measured independently over all slices (labels.json).
+    const std::map<std::string, std::size_t> expected{{"Bone", 825395}, {"EAC", 57402}, {"TMJ", 41191},
+                                                      {"ICA", 29193}, {"Incus", 552}, {"Malleus", 423}, {"Stapes", 82}};
+    for (std::size_t s = 0; s < segs.size(); ++s)
+      if (auto it = expected.find(segs[s].name); it != expected.end()) QCOMPARE(counts[s], it->second);
+    const Segment* nerve = findSegment(d, "Facial_Nerve");
+    QVERIFY(nerve && nerve->critical);
+    QVERIFY(qAbs(nerve->color.r - 244 / 255.0) < 1e-9);
+    QVERIFY(!findSegment(d, "Bone")->critical);
+    QCOMPARE(findSegment(d, "Bone")->labelValue, 1);
+    bool warned = false;
+    for (const Warning& w : d.warnings) warned |= w.code == "no-geometry";
+    QVERIFY(warned);
+  }
+
+  void exportRoundTripsNamesColoursAndVoxels() {
+    QTemporaryDir dir;
+    auto d = test::makeBoxesDataset();
+    d->segmentation->segments()[1].color = d->segmentation->segments()[0].color;  // shared colour
+    const std::string yaml = dir.filePath("boxes.yaml").toStdString();
+    std::string error;
+    QVERIFY2(writeAdf(*d, yaml, &error), error.c_str());
+    const LoadResult r = readAdf(yaml);
+    QVERIFY2(r.ok(), r.error.c_str());
+    const Dataset& back = *r.datasets.at(0);
+    QCOMPARE(back.geometry().dims, d->geometry().dims);
+    for (int a = 0; a < 3; ++a) QVERIFY(qAbs(back.geometry().spacing[a] - d->geometry().spacing[a]) < 1e-6);
+    QCOMPARE(back.segmentation->layer(0).bytes(), d->segmentation->layer(0).bytes());
+    QCOMPARE(back.segmentation->segments().size(), std::size_t(2));
+    QCOMPARE(back.segmentation->segments()[1].name, std::string("Facial nerve"));
+    QCOMPARE(back.segmentation->segments()[1].labelValue, 2);
+    QVERIFY(QFile::exists(dir.filePath("boxes_slices/plane11.png")));
+    QVERIFY(!QFile::exists(dir.filePath("boxes_slices/plane12.png")));
+  }
+
+  void countIsAnUpperBoundAndSlicesStopAtTheFirstGap() {
+    QTemporaryDir dir;
+    QDir().mkpath(dir.filePath("img"));
+    QImage slice(4, 3, QImage::Format_ARGB32);
+    slice.fill(qRgba(255, 0, 0, 255));
+    for (int k : {0, 1, 3}) QVERIFY(slice.save(dir.filePath(QString("img/s%1.png").arg(k))));
+    writeText(dir.filePath("v.yaml"), adfYaml("../" + QFileInfo(dir.path()).fileName().toStdString() + "/img/", 512));
+    const LoadResult r = readAdf(dir.filePath("v.yaml").toStdString());
+    QVERIFY2(r.ok(), r.error.c_str());
+    QCOMPARE(r.datasets[0]->geometry().dims, (Index3{4, 3, 2}));
+    QCOMPARE(r.datasets[0]->segmentation->segments().size(), std::size_t(1));
+    QCOMPARE(r.datasets[0]->segmentation->segments()[0].name, std::string("Segment_ff0000"));
+  }
+
+  void damagedInputsGetClearErrors() {
+    QTemporaryDir dir;
+    const std::string y = dir.filePath("bad.yaml").toStdString();
+    writeText(QString::fromStdString(y), "volumes: [VOLUME v]\n");
+    LoadResult r = readAdf(y);
+    QVERIFY(!r.ok());
+    QVERIFY2(r.error.find(y) != std::string::npos && r.error.find("no such block") != std::string::npos, r.error.c_str());
+    writeText(QString::fromStdString(y), "{{{ not yaml");
+    r = readAdf(y);
+    QVERIFY(!r.ok() && r.error.find(y) == 0);
+    writeText(QString::fromStdString(y), adfYaml("./nothing/", 10));
+    r = readAdf(y);
+    QVERIFY2(!r.ok() && r.error.find("no slice images") != std::string::npos, r.error.c_str());
+    writeText(QString::fromStdString(y), adfYaml("./", 10, "{x: -1, y: 0.003, z: 0.002}"));
+    r = readAdf(y);
+    QVERIFY2(!r.ok() && r.error.find("dimensions") != std::string::npos, r.error.c_str());
+    // Slices of different sizes.
+    QImage a(4, 3, QImage::Format_ARGB32), b(5, 3, QImage::Format_ARGB32);
+    a.fill(0);
+    b.fill(0);
+    QVERIFY(a.save(dir.filePath("s0.png")) && b.save(dir.filePath("s1.png")));
+    writeText(QString::fromStdString(y), adfYaml("./", 10));
+    r = readAdf(y);
+    QVERIFY2(!r.ok() && r.error.find("s1.png") != std::string::npos, r.error.c_str());
+    // Not an image at all.
+    writeText(dir.filePath("s0.png"), "garbage");
+    r = readAdf(y);
+    QVERIFY2(!r.ok() && r.error.find("s0.png") != std::string::npos, r.error.c_str());
+  }
+};
+
+QTEST_GUILESS_MAIN(TestAdf)
+#include "test_adf.moc"
