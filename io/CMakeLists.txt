@@ -5,6 +5,7 @@ target_link_libraries(fivrs_io_common PUBLIC fivrs_core)
 
 add_subdirectory(nrrd)
 add_subdirectory(adf)
+add_subdirectory(nifti)
 add_subdirectory(dicom)
 
 add_library(fivrs_io STATIC
@@ -12,4 +13,4 @@ add_library(fivrs_io STATIC
   DataSource.cpp
   InfoJson.cpp
   Sha256.cpp)
-target_link_libraries(fivrs_io PUBLIC fivrs_core fivrs_io_common fivrs_io_nrrd fivrs_io_dicom fivrs_io_adf PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(fivrs_io PUBLIC fivrs_core fivrs_io_common fivrs_io_nrrd fivrs_io_dicom fivrs_io_adf fivrs_io_nifti PRIVATE nlohmann_json::nlohmann_json)

@@ -4,6 +4,7 @@
 
 #include "DemoTemporalBone.h"
 #include "adf/AdfStorage.h"
+#include "nifti/NiftiStorage.h"
 
 namespace fivrs {
 
@@ -40,6 +41,7 @@ LoadResult loadDataSource(const std::string& path, const LoadOptions& /*options*
   }
   const std::string ext = lowerExtension(path);
   if (ext == ".yaml" || ext == ".yml") return readAdf(path);
+  if (ext == ".nii" || ext == ".nii.gz") return readNifti(path);
   // Scan import (DICOM, NRRD, seg.nrrd, NIfTI, ADF PNG stacks) is its own piece of work; until
   // it lands, say so plainly instead of guessing at the bytes.
   r.error = "cannot read '" + path + "'" + (ext.empty() ? std::string() : " (" + ext + ")") +

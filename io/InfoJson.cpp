@@ -8,11 +8,11 @@
 namespace fivrs {
 
 namespace {
-using nlohmann::json;
+using json = nlohmann::ordered_json;  // keeps the INTERFACES.md field order
 
 json vec(const double* v, int n) {
   json a = json::array();
-  for (int i = 0; i < n; ++i) a.push_back(v[i]);
+  for (int i = 0; i < n; ++i) a.push_back(v[i] == 0.0 ? 0.0 : v[i]);  // no "-0.0" in reports
   return a;
 }
 
