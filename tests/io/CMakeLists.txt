@@ -1,0 +1,5 @@
+fivrs_add_test(test_demo_temporal_bone SOURCES test_demo_temporal_bone.cpp LIBS fivrs_io)
+add_subdirectory(nrrd)
+add_subdirectory(dicom)
+add_subdirectory(adf)
+add_subdirectory(nifti)
