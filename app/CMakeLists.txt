@@ -5,7 +5,8 @@ target_link_libraries(fivrs-cli PRIVATE fivrs_io)
 # The main window is a library so tests drive it without starting the executable.
 add_library(fivrs_app STATIC
   MainWindow.cpp MainWindow.h
-  AboutDialog.cpp AboutDialog.h)
+  AboutDialog.cpp AboutDialog.h
+  BackgroundLoader.cpp BackgroundLoader.h)
 target_link_libraries(fivrs_app PUBLIC fivrs_io fivrs_widgets)
 target_compile_definitions(fivrs_app PRIVATE
   FIVRS_VERSION="${PROJECT_VERSION}"

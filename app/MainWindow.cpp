@@ -13,6 +13,7 @@
 #include <QToolBar>
 
 #include "AboutDialog.h"
+#include "BackgroundLoader.h"
 #include "core/Document.h"
 #include "io/DataSource.h"
 #include "widgets/DataPanel.h"
@@ -37,10 +38,12 @@ QDockWidget* makeDock(QMainWindow* window, const QString& title, const QString& 
 }
 }  // namespace
 
-MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), document_(std::make_unique<Document>()) {
+MainWindow::MainWindow(QWidget* parent)
+    : QMainWindow(parent), document_(std::make_unique<Document>()), loader_(new BackgroundLoader(this)) {
   setWindowTitle(tr("FIVRS Workstation"));
   setObjectName("fivrs-main-window");
   setDockNestingEnabled(true);
+  connect(loader_, &BackgroundLoader::finished, this, &MainWindow::onBackgroundLoadFinished);
   buildDocks();
   buildMenus();
   wireViews();
@@ -88,8 +91,6 @@ void MainWindow::buildDocks() {
   splitDockWidget(d3, dAx, Qt::Horizontal);
   splitDockWidget(d3, dCo, Qt::Vertical);
   splitDockWidget(dAx, dSa, Qt::Vertical);
-  resizeDocks({dData, d3}, {380, 1000}, Qt::Horizontal);
-  resizeDocks({dData, dSeg}, {160, 600}, Qt::Vertical);
 
   auto* toolbar = addToolBar(tr("Slice display"));
   toolbar->setObjectName("toolbar-slice-display");
@@ -151,13 +152,32 @@ bool MainWindow::openPath(const QString& path, QString* error) {
   QApplication::setOverrideCursor(Qt::WaitCursor);
   const LoadResult result = loadDataSource(path.toStdString());
   QApplication::restoreOverrideCursor();
+  return acceptLoad(path, result, timer.elapsed() / 1000.0, error);
+}
+
+void MainWindow::openPathInBackground(const QString& path) {
+  if (loader_->busy()) {
+    QMessageBox::information(this, tr("Open"), tr("Another data set is still loading; wait for it or cancel it."));
+    return;
+  }
+  loadTimer_.start();
+  loader_->start(path);
+}
+
+void MainWindow::onBackgroundLoadFinished(const QString& path, std::shared_ptr<const LoadResult> result) {
+  QString error;
+  if (result->error == "cancelled") statusBar()->showMessage(tr("Loading %1 cancelled").arg(path), 10000);
+  else if (!acceptLoad(path, *result, loadTimer_.elapsed() / 1000.0, &error)) QMessageBox::warning(this, tr("Open"), error);
+}
+
+bool MainWindow::acceptLoad(const QString& path, const LoadResult& result, double seconds, QString* error) {
   if (!result.ok()) {
     if (error) *error = QString::fromStdString(result.error.empty() ? "no volume found in " + result.path : result.error);
     return false;
   }
   for (const auto& d : result.datasets) document_->addDataset(d);
   addRecent(path);
-  QString message = tr("Loaded %1 in %2 s").arg(path).arg(timer.elapsed() / 1000.0, 0, 'f', 2);
+  QString message = tr("Loaded %1 in %2 s").arg(path).arg(seconds, 0, 'f', 2);
   if (!result.rejected.empty()) message += tr("; %1 input(s) rejected").arg(result.rejected.size());
   statusBar()->showMessage(message, 10000);
   return true;
@@ -168,8 +188,7 @@ void MainWindow::openWithDialog() {
       this, tr("Open scan or segmentation"), QString(),
       tr("Scans (*.nrrd *.nhdr *.seg.nrrd *.nii *.nii.gz *.yaml *.dcm DICOMDIR);;All files (*)"));
   if (path.isEmpty()) return;
-  QString error;
-  if (!openPath(path, &error)) QMessageBox::warning(this, tr("Open"), error);
+  openPathInBackground(path);
 }
 
 void MainWindow::saveScreenshotWithDialog() {
@@ -193,10 +212,7 @@ void MainWindow::rebuildRecentMenu() {
   recentMenu_->clear();
   const QStringList paths = recentPaths();
   for (const QString& p : paths) {
-    recentMenu_->addAction(p, this, [this, p] {
-      QString error;
-      if (!openPath(p, &error)) QMessageBox::warning(this, tr("Open recent"), error);
-    });
+    recentMenu_->addAction(p, this, [this, p] { openPathInBackground(p); });
   }
   recentMenu_->setEnabled(!paths.isEmpty());
 }
@@ -205,6 +221,25 @@ void MainWindow::resetLayout() {
   for (QDockWidget* d : docks()) d->setFloating(false);
   restoreState(defaultState_, kLayoutVersion);
   for (QDockWidget* d : docks()) d->show();
+  applyDefaultDockSizes();
+}
+
+void MainWindow::applyDefaultDockSizes() {
+  // Panels take over a quarter of the width; the four views share the rest equally.
+  const int w = width(), h = height();
+  resizeDocks({dock("dock-data"), dock("dock-3d"), dock("dock-axial")}, {w * 28 / 100, w * 36 / 100, w * 36 / 100}, Qt::Horizontal);
+  resizeDocks({dock("dock-3d"), dock("dock-coronal")}, {h / 2, h / 2}, Qt::Vertical);
+  resizeDocks({dock("dock-axial"), dock("dock-sagittal")}, {h / 2, h / 2}, Qt::Vertical);
+  resizeDocks({dock("dock-data"), dock("dock-segments")}, {h / 5, h * 4 / 5}, Qt::Vertical);
+}
+
+void MainWindow::showEvent(QShowEvent* event) {
+  QMainWindow::showEvent(event);
+  // Dock sizes need the window's real size, known only once it is shown.
+  if (!layoutRestored_ && !defaultSizesApplied_) {
+    defaultSizesApplied_ = true;
+    applyDefaultDockSizes();
+  }
 }
 
 void MainWindow::saveLayoutSettings() const {
@@ -216,7 +251,7 @@ void MainWindow::saveLayoutSettings() const {
 void MainWindow::restoreLayoutSettings() {
   QSettings s;
   if (s.contains("layout/geometry")) restoreGeometry(s.value("layout/geometry").toByteArray());
-  if (s.contains("layout/state")) restoreState(s.value("layout/state").toByteArray(), kLayoutVersion);
+  if (s.contains("layout/state")) layoutRestored_ = restoreState(s.value("layout/state").toByteArray(), kLayoutVersion);
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {

@@ -1,5 +1,6 @@
 #pragma once
 // The workstation window: dockable views and panels on one Document, menus, persisted layout.
+#include <QElapsedTimer>
 #include <QMainWindow>
 #include <QStringList>
 #include <memory>
@@ -16,6 +17,8 @@ class SliceView;
 class View3DWidget;
 class SegmentsPanel;
 class DataPanel;
+class BackgroundLoader;
+struct LoadResult;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -33,6 +36,8 @@ class MainWindow : public QMainWindow {
   // Loads PATH (file, folder or demo URI) and shows it; on failure returns false with a
   // user-readable *error and changes nothing.
   bool openPath(const QString& path, QString* error);
+  // The same on a worker thread with progress and Cancel (menus and the Data panel use this).
+  void openPathInBackground(const QString& path);
   QStringList recentPaths() const;
 
   void resetLayout();
@@ -42,14 +47,19 @@ class MainWindow : public QMainWindow {
 
  protected:
   void closeEvent(QCloseEvent* event) override;
+  void showEvent(QShowEvent* event) override;
 
  private:
   void buildDocks();
+  void applyDefaultDockSizes();
   void buildMenus();
   void wireViews();
   void openWithDialog();
   void saveScreenshotWithDialog();
   void addRecent(const QString& path);
+  // Adds what a load produced; false with *error when it produced nothing.
+  void onBackgroundLoadFinished(const QString& path, std::shared_ptr<const LoadResult> result);
+  bool acceptLoad(const QString& path, const LoadResult& result, double seconds, QString* error);
   void rebuildRecentMenu();
   void showShortcuts();
 
@@ -58,9 +68,13 @@ class MainWindow : public QMainWindow {
   SliceView* slices_[3] = {nullptr, nullptr, nullptr};
   SegmentsPanel* segments_ = nullptr;
   DataPanel* data_ = nullptr;
+  BackgroundLoader* loader_ = nullptr;
+  QElapsedTimer loadTimer_;
   QMenu* recentMenu_ = nullptr;
   QMenu* viewMenu_ = nullptr;
   QByteArray defaultState_;
+  bool layoutRestored_ = false;
+  bool defaultSizesApplied_ = false;
 };
 
 }  // namespace fivrs

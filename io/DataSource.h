@@ -1,6 +1,7 @@
 #pragma once
 // Opens what a user names (a file, a folder, a demo URI) with the reader its format needs. The
 // workstation, fivrs-cli and fivrs-bench all load through here, so a format exists once.
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -28,6 +29,9 @@ struct LoadResult {
 
 struct LoadOptions {
   std::string seriesUid;  // pick one DICOM series
+  // Called now and then from the loading thread with the fraction done (0..1) and what is being
+  // read. Returning false cancels: the reader stops and the result's error says "cancelled".
+  std::function<bool(double fraction, const std::string& stage)> progress;
 };
 
 LoadResult loadDataSource(const std::string& path, const LoadOptions& options = {});

@@ -45,8 +45,11 @@ SegmentsPanel::SegmentsPanel(Document* document, QWidget* parent)
   table_->setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed);
   table_->verticalHeader()->hide();
   table_->verticalHeader()->setDefaultSectionSize(22);
+  // Every column fits its contents except the name, which gets a fixed share, so the
+  // visibility and critical check boxes stay in view in a narrow dock.
   table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-  table_->horizontalHeader()->setSectionResizeMode(SegmentTableModel::Name, QHeaderView::Stretch);
+  table_->horizontalHeader()->setSectionResizeMode(SegmentTableModel::Name, QHeaderView::Interactive);
+  table_->horizontalHeader()->resizeSection(SegmentTableModel::Name, table_->fontMetrics().horizontalAdvance("Semicircular_Ca"));
   table_->setItemDelegateForColumn(SegmentTableModel::Opacity, new OpacityDelegate(table_));
   connect(table_, &QTableView::doubleClicked, this, [this](const QModelIndex& index) {
     if (index.column() == SegmentTableModel::Color) editColor(index.row());

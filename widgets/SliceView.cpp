@@ -186,20 +186,28 @@ SliceView::SliceView(Document* document, SliceOrientation orientation, QWidget* 
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->setSpacing(0);
-  auto* bar = new QHBoxLayout;
+  // A coloured title bar per orientation, as in 3D Slicer (red axial, green coronal, yellow sagittal).
+  static const QColor kBarColours[3] = {QColor(0xc0, 0x39, 0x2b), QColor(0x27, 0x8e, 0x50), QColor(0xc9, 0xa2, 0x0c)};
+  auto* barWidget = new QWidget(this);
+  barWidget->setAutoFillBackground(true);
+  QPalette pal = barWidget->palette();
+  pal.setColor(QPalette::Window, kBarColours[static_cast<int>(orientation)]);
+  pal.setColor(QPalette::WindowText, Qt::white);
+  barWidget->setPalette(pal);
+  auto* bar = new QHBoxLayout(barWidget);
   bar->setContentsMargins(4, 1, 4, 1);
-  title_ = new QLabel(this);
-  slider_ = new QSlider(Qt::Horizontal, this);
+  title_ = new QLabel(barWidget);
+  QFont bold = title_->font();
+  bold.setBold(true);
+  title_->setFont(bold);
+  title_->setMinimumWidth(title_->fontMetrics().horizontalAdvance("Sagittal  888/888"));
+  slider_ = new QSlider(Qt::Horizontal, barWidget);
   slider_->setToolTip(tr("Slice (mouse wheel, Up/Down, PageUp/PageDown)"));
   bar->addWidget(title_);
   bar->addWidget(slider_, 1);
-  layout->addLayout(bar);
+  layout->addWidget(barWidget);
   canvas_ = new SliceCanvas(this);
   layout->addWidget(canvas_, 1);
-  static const char* kBarColours[3] = {"#c0392b", "#27ae60", "#d4ac0d"};  // Slicer's red/green/yellow
-  setStyleSheet(QString("QLabel { color: white; font-weight: bold; } SliceView { background: %1; }")
-                    .arg(kBarColours[static_cast<int>(orientation)]));
-  setAttribute(Qt::WA_StyledBackground);
 
   connect(slider_, &QSlider::valueChanged, this, [this](int v) {
     setSliceIndex(axes_.flipNormal ? sliceCount() - 1 - v : v);

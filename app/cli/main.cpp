@@ -1,5 +1,6 @@
 // fivrs-cli: the headless front on the same libraries as the workstation (INTERFACES.md).
 // Every failure is one "error: ..." line on stderr and exit code 2.
+#include <algorithm>
 #include <cstdio>
 #include <exception>
 #include <iostream>
@@ -7,6 +8,7 @@
 #include <vector>
 
 #include "io/DataSource.h"
+#include "io/DatasetWriter.h"
 #include "io/InfoJson.h"
 
 namespace {
@@ -14,6 +16,7 @@ namespace {
 constexpr const char* kUsage =
     "usage: fivrs-cli COMMAND ...\n"
     "  info PATH [--series UID] [--json]   describe the volumes and segments of PATH\n"
+    "  convert IN OUT [--series UID]       write IN as OUT (.nrrd, .seg.nrrd, .nii.gz, .yaml)\n"
     "PATH: a DICOM file or folder, .nrrd/.nhdr, .seg.nrrd, .nii/.nii.gz, an ADF .yaml,\n"
     "      or demo:temporal-bone[?spacing=MM]\n";
 
@@ -22,27 +25,52 @@ int fail(const std::string& message) {
   return 2;
 }
 
-int runInfo(const std::vector<std::string>& args) {
-  std::string path;
-  fivrs::LoadOptions options;
-  bool json = false;
+// Splits ARGS into positional paths and the --series option; false with *error on anything else.
+bool parsePathsAndSeries(const std::vector<std::string>& args, const std::string& command,
+                         std::vector<std::string>* paths, fivrs::LoadOptions* options, std::string* error) {
   for (std::size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == "--json") json = true;
-    else if (args[i] == "--series") {
-      if (i + 1 >= args.size()) return fail("--series needs a series instance UID");
-      options.seriesUid = args[++i];
-    } else if (!args[i].empty() && args[i][0] == '-') {
-      return fail("unknown option '" + args[i] + "' for info; see fivrs-cli --help");
-    } else if (path.empty()) {
-      path = args[i];
+    if (args[i] == "--series") {
+      if (i + 1 >= args.size()) { *error = "--series needs a series instance UID"; return false; }
+      options->seriesUid = args[++i];
+    } else if (!args[i].empty() && args[i][0] == '-' && args[i] != "-") {
+      *error = "unknown option '" + args[i] + "' for " + command + "; see fivrs-cli --help";
+      return false;
     } else {
-      return fail("info takes one PATH, got '" + path + "' and '" + args[i] + "'");
+      paths->push_back(args[i]);
     }
   }
-  if (path.empty()) return fail("info needs a PATH; see fivrs-cli --help");
-  const fivrs::LoadResult result = fivrs::loadDataSource(path, options);
-  if (!result.ok()) return fail(result.error.empty() ? "no volume could be loaded from '" + path + "'" : result.error);
+  return true;
+}
+
+int runInfo(std::vector<std::string> args) {
+  const auto jsonFlag = std::find(args.begin(), args.end(), "--json");
+  const bool json = jsonFlag != args.end();
+  if (json) args.erase(jsonFlag);
+  std::vector<std::string> paths;
+  fivrs::LoadOptions options;
+  std::string error;
+  if (!parsePathsAndSeries(args, "info", &paths, &options, &error)) return fail(error);
+  if (paths.size() != 1) return fail("info takes one PATH; see fivrs-cli --help");
+  const fivrs::LoadResult result = fivrs::loadDataSource(paths[0], options);
+  if (!result.ok()) return fail(result.error.empty() ? "no volume could be loaded from '" + paths[0] + "'" : result.error);
   std::cout << (json ? fivrs::infoJson(result) + "\n" : fivrs::infoText(result));
+  return 0;
+}
+
+int runConvert(const std::vector<std::string>& args) {
+  std::vector<std::string> paths;
+  fivrs::LoadOptions options;
+  std::string error;
+  if (!parsePathsAndSeries(args, "convert", &paths, &options, &error)) return fail(error);
+  if (paths.size() != 2) return fail("convert needs IN and OUT; see fivrs-cli --help");
+  const fivrs::LoadResult result = fivrs::loadDataSource(paths[0], options);
+  if (!result.ok()) return fail(result.error.empty() ? "no volume could be loaded from '" + paths[0] + "'" : result.error);
+  if (result.datasets.size() > 1) {
+    std::string ids;
+    for (const auto& d : result.datasets) ids += (ids.empty() ? "" : ", ") + d->id;
+    return fail("'" + paths[0] + "' holds " + std::to_string(result.datasets.size()) + " volumes; pick one with --series (" + ids + ")");
+  }
+  if (!fivrs::writeDataset(*result.datasets.front(), paths[1], &error)) return fail(error);
   return 0;
 }
 
@@ -59,6 +87,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (command == "info") return runInfo(args);
+    if (command == "convert") return runConvert(args);
     return fail("unknown command '" + command + "'; see fivrs-cli --help");
   } catch (const std::bad_alloc&) {
     return fail("out of memory while running '" + command + "'; close other programs or use a smaller data set");
