@@ -24,6 +24,9 @@ struct Dataset {
   std::string format;       // dicom, nrrd, seg.nrrd, nifti, adf-png, demo
   std::shared_ptr<Volume> image;                // always present
   std::shared_ptr<Segmentation> segmentation;   // may be null
+  // Material left per voxel for drilling, uint8 on the image grid: 255 untouched, 0 removed,
+  // fractions in between so cut surfaces stay smooth. Null until something is removed.
+  std::shared_ptr<Volume> occupancy;
   std::vector<Warning> warnings;
 
   const ImageGeometry& geometry() const { return image->geometry(); }

@@ -38,6 +38,8 @@ class Document : public QObject {
   void setSegmentVisible3D(int segment, bool visible);
   void setSegmentOpacity(int segment, double opacity);
   void setSegmentCritical(int segment, bool critical);
+  // Whoever changed voxels of the active data set (drilling, replay) says where.
+  void notifyVoxelsChanged(const VoxelBox& box) { if (!box.empty()) emit voxelsChanged(box); }
   int segmentCount() const;
   const Segment* segment(int index) const;
 
@@ -49,6 +51,9 @@ class Document : public QObject {
   void datasetsChanged();        // added, closed
   void activeDatasetChanged();   // another data set is shown (or none)
   void segmentChanged(int segment);  // an edit of one segment of the active data set
+  // Voxels of the active data set changed inside box (labels, image or occupancy): views update
+  // only that box.
+  void voxelsChanged(const fivrs::VoxelBox& box);
 
  private:
   Segment* mutableSegment(int index);

@@ -9,6 +9,26 @@ namespace fivrs {
 using Vec3 = std::array<double, 3>;
 using Index3 = std::array<int, 3>;
 
+// A box of voxel indices, [lo, hi] inclusive on each axis; empty when any lo > hi.
+struct VoxelBox {
+  Index3 lo{0, 0, 0};
+  Index3 hi{-1, -1, -1};
+  bool empty() const { return lo[0] > hi[0] || lo[1] > hi[1] || lo[2] > hi[2]; }
+  std::size_t voxelCount() const {
+    return empty() ? 0 : std::size_t(hi[0] - lo[0] + 1) * std::size_t(hi[1] - lo[1] + 1) * std::size_t(hi[2] - lo[2] + 1);
+  }
+  // Grows to include another box.
+  void merge(const VoxelBox& o) {
+    if (o.empty()) return;
+    if (empty()) { *this = o; return; }
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = lo[a] < o.lo[a] ? lo[a] : o.lo[a];
+      hi[a] = hi[a] > o.hi[a] ? hi[a] : o.hi[a];
+    }
+  }
+  bool operator==(const VoxelBox& o) const { return lo == o.lo && hi == o.hi; }
+};
+
 struct ImageGeometry {
   Index3 dims{0, 0, 0};
   Vec3 spacing{1.0, 1.0, 1.0};
@@ -41,6 +61,7 @@ struct ImageGeometry {
   Vec3 center() const;
 
   bool sameGrid(const ImageGeometry& other, double tolerance = 1e-4) const;
+  VoxelBox wholeBox() const { return {{0, 0, 0}, {dims[0] - 1, dims[1] - 1, dims[2] - 1}}; }
 };
 
 }  // namespace fivrs
