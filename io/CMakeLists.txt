@@ -10,6 +10,7 @@ add_subdirectory(dicom)
 
 add_library(fivrs_io STATIC
   DemoTemporalBone.cpp
+  demo/TemporalBoneAnatomy.cpp
   DataSource.cpp
   InfoJson.cpp
   Sha256.cpp)
