@@ -1,12 +1,14 @@
 # The fronts: thin mains on the shared libraries.
-add_executable(fivrs-cli cli/main.cpp)
+add_executable(fivrs-cli cli/main.cpp cli/RenderCommand.cpp)
 target_link_libraries(fivrs-cli PRIVATE fivrs_io)
+target_link_libraries(fivrs-cli PRIVATE fivrs_vtk)
 
 # The main window is a library so tests drive it without starting the executable.
 add_library(fivrs_app STATIC
   MainWindow.cpp MainWindow.h
   AboutDialog.cpp AboutDialog.h
-  BackgroundLoader.cpp BackgroundLoader.h)
+  BackgroundLoader.cpp BackgroundLoader.h
+  DicomBrowserDock.cpp DicomBrowserDock.h)
 target_link_libraries(fivrs_app PUBLIC fivrs_io fivrs_widgets)
 target_compile_definitions(fivrs_app PRIVATE
   FIVRS_VERSION="${PROJECT_VERSION}"

@@ -14,6 +14,7 @@
 
 #include "AboutDialog.h"
 #include "BackgroundLoader.h"
+#include "DicomBrowserDock.h"
 #include "core/Document.h"
 #include "io/DataSource.h"
 #include "widgets/DataPanel.h"
@@ -73,6 +74,11 @@ void MainWindow::buildDocks() {
   slices_[2] = new SliceView(document_.get(), SliceOrientation::Sagittal, this);
   segments_ = new SegmentsPanel(document_.get(), this);
   data_ = new DataPanel(document_.get(), this);
+  dicom_ = new DicomBrowserDock(document_.get(), this);
+  connect(dicom_, &DicomBrowserDock::seriesLoaded, this, [this](const QString&, bool ok, const QString& message) {
+    if (ok) statusBar()->showMessage(message, 10000);
+    else QMessageBox::warning(this, tr("DICOM"), message);
+  });
   connect(data_, &DataPanel::openRequested, this, &MainWindow::openWithDialog);
 
   QDockWidget* d3 = makeDock(this, tr("3D view"), "dock-3d", view3D_);
@@ -81,12 +87,15 @@ void MainWindow::buildDocks() {
   QDockWidget* dSa = makeDock(this, tr("Sagittal"), "dock-sagittal", slices_[2]);
   QDockWidget* dSeg = makeDock(this, tr("Segments"), "dock-segments", segments_);
   QDockWidget* dData = makeDock(this, tr("Data"), "dock-data", data_);
+  QDockWidget* dDicom = makeDock(this, tr("DICOM browser"), "dock-dicom", dicom_);
 
   // Slicer's "four-up": 3D top left, axial top right, coronal bottom left, sagittal bottom
   // right; panels on the left.
   addDockWidget(Qt::LeftDockWidgetArea, dData);
   addDockWidget(Qt::LeftDockWidgetArea, dSeg);
   splitDockWidget(dData, dSeg, Qt::Vertical);
+  tabifyDockWidget(dData, dDicom);
+  dData->raise();
   addDockWidget(Qt::RightDockWidgetArea, d3);
   splitDockWidget(d3, dAx, Qt::Horizontal);
   splitDockWidget(d3, dCo, Qt::Vertical);
@@ -100,6 +109,13 @@ void MainWindow::buildDocks() {
 void MainWindow::buildMenus() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
   file->addAction(tr("&Open..."), QKeySequence::Open, this, &MainWindow::openWithDialog);
+  file->addAction(tr("Open DICOM &folder..."), this, [this] {
+    const QString dir = QFileDialog::getExistingDirectory(this, tr("DICOM folder"));
+    if (dir.isEmpty()) return;
+    dock("dock-dicom")->show();
+    dock("dock-dicom")->raise();
+    dicom_->scan(dir);
+  });
   QMenu* demo = file->addMenu(tr("Open &demo"));
   for (const char* spacing : {"0.2", "0.1"}) {
     const QString uri = spacing == QString("0.2") ? "demo:temporal-bone" : QString("demo:temporal-bone?spacing=%1").arg(spacing);

@@ -18,6 +18,7 @@ class View3DWidget;
 class SegmentsPanel;
 class DataPanel;
 class BackgroundLoader;
+class DicomBrowserDock;
 struct LoadResult;
 
 class MainWindow : public QMainWindow {
@@ -30,6 +31,7 @@ class MainWindow : public QMainWindow {
   View3DWidget* view3D() const { return view3D_; }
   SliceView* sliceView(SliceOrientation o) const { return slices_[static_cast<int>(o)]; }
   SegmentsPanel* segmentsPanel() const { return segments_; }
+  DicomBrowserDock* dicomBrowser() const { return dicom_; }
   QDockWidget* dock(const QString& objectName) const;
   QList<QDockWidget*> docks() const;
 
@@ -68,6 +70,7 @@ class MainWindow : public QMainWindow {
   SliceView* slices_[3] = {nullptr, nullptr, nullptr};
   SegmentsPanel* segments_ = nullptr;
   DataPanel* data_ = nullptr;
+  DicomBrowserDock* dicom_ = nullptr;
   BackgroundLoader* loader_ = nullptr;
   QElapsedTimer loadTimer_;
   QMenu* recentMenu_ = nullptr;

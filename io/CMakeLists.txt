@@ -13,5 +13,6 @@ add_library(fivrs_io STATIC
   demo/TemporalBoneAnatomy.cpp
   DataSource.cpp
   InfoJson.cpp
-  Sha256.cpp)
+  Sha256.cpp
+  DatasetWriter.cpp)
 target_link_libraries(fivrs_io PUBLIC fivrs_core fivrs_io_common fivrs_io_nrrd fivrs_io_dicom fivrs_io_adf fivrs_io_nifti PRIVATE nlohmann_json::nlohmann_json)

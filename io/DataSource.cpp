@@ -5,6 +5,8 @@
 #include "DemoTemporalBone.h"
 #include "adf/AdfStorage.h"
 #include "nifti/NiftiStorage.h"
+#include "nrrd/NrrdReader.h"
+#include "dicom/DicomReader.h"
 
 namespace fivrs {
 
@@ -20,7 +22,7 @@ std::string lowerExtension(const std::string& path) {
 }
 }  // namespace
 
-LoadResult loadDataSource(const std::string& path, const LoadOptions& /*options*/) {
+LoadResult loadDataSource(const std::string& path, const LoadOptions& options) {
   LoadResult r;
   r.path = path;
   if (isDemoUri(path)) {
@@ -42,11 +44,11 @@ LoadResult loadDataSource(const std::string& path, const LoadOptions& /*options*
   const std::string ext = lowerExtension(path);
   if (ext == ".yaml" || ext == ".yml") return readAdf(path);
   if (ext == ".nii" || ext == ".nii.gz") return readNifti(path);
-  // Scan import (DICOM, NRRD, seg.nrrd, NIfTI, ADF PNG stacks) is its own piece of work; until
-  // it lands, say so plainly instead of guessing at the bytes.
-  r.error = "cannot read '" + path + "'" + (ext.empty() ? std::string() : " (" + ext + ")") +
-            ": this build reads only the built-in demo anatomy; open demo:temporal-bone, or use a "
-            "build with scan import";
+  if (ext == ".nrrd" || ext == ".nhdr" || ext == ".seg.nrrd") return readNrrd(path);
+  // Folders, DICOMDIRs and DICOM files (with or without the .dcm ending or a preamble).
+  if (looksLikeDicom(path)) return readDicom(path, options);
+  r.error = "cannot read '" + path + "': not a format the workstation knows (DICOM, .nrrd, .nhdr, .seg.nrrd, "
+            ".nii, .nii.gz, ADF .yaml); check the file, or convert it to NRRD or NIfTI";
   return r;
 }
 

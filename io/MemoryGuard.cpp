@@ -1,5 +1,7 @@
 #include "MemoryGuard.h"
 
+#include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <limits>
@@ -17,13 +19,19 @@ std::optional<std::uint64_t> availableMemoryBytes() {
   return std::nullopt;
 }
 
-std::string humanBytes(double bytes) {
-  static const char* kUnits[] = {"bytes", "KB", "MB", "GB", "TB", "PB", "EB"};
+std::string formatByteCount(std::uint64_t bytes) {
+  if (bytes < 1000) return std::to_string(bytes) + " bytes";
+  static const char* kUnits[] = {"kB", "MB", "GB", "TB", "PB", "EB"};
+  double v = static_cast<double>(bytes) / 1000.0;
   int u = 0;
-  while (bytes >= 1000.0 && u < 6) { bytes /= 1000.0; ++u; }
+  while (v >= 1000.0 && u < 5) {
+    v /= 1000.0;
+    ++u;
+  }
+  // Rounded down so "1.9 PB" never overstates; to_chars because printf follows the locale.
   char buf[32];
-  std::snprintf(buf, sizeof buf, u == 0 ? "%.0f %s" : "%.1f %s", bytes, kUnits[u]);
-  return buf;
+  const auto r = std::to_chars(buf, buf + sizeof buf, std::floor(v * 10.0) / 10.0, std::chars_format::fixed, 1);
+  return std::string(buf, r.ptr) + " " + kUnits[u];
 }
 
 std::optional<std::uint64_t> checkedVolumeBytes(std::uint64_t nx, std::uint64_t ny, std::uint64_t nz, std::uint64_t elementSize) {
@@ -40,7 +48,7 @@ bool checkAllocation(std::uint64_t bytes, const std::string& source, std::string
   const auto available = availableMemoryBytes();
   if (!available || bytes <= *available) return true;
   if (error)
-    *error = source + ": needs " + humanBytes(double(bytes)) + " of memory but only " + humanBytes(double(*available)) +
+    *error = source + ": needs " + formatByteCount(bytes) + " of memory but only " + formatByteCount(*available) +
              " is available; close other programs, or check that the file's header is right";
   return false;
 }

@@ -11,8 +11,9 @@ namespace fivrs {
 // MemAvailable from /proc/meminfo in bytes (nullopt where it cannot be read).
 std::optional<std::uint64_t> availableMemoryBytes();
 
-// "1.9 PB", "512 MB": for messages.
-std::string humanBytes(double bytes);
+// 1999940000700000 -> "1.9 PB" (decimal units, rounded down so it never overstates, and
+// independent of the locale: messages must not say "1,9 PB" on one machine and "1.9" on another).
+std::string formatByteCount(std::uint64_t bytes);
 
 // Product of dims times element size, or nullopt on overflow.
 std::optional<std::uint64_t> checkedVolumeBytes(std::uint64_t nx, std::uint64_t ny, std::uint64_t nz, std::uint64_t elementSize);

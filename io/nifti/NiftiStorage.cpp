@@ -140,8 +140,8 @@ LoadResult readNifti(const std::string& path) {
       }
       const std::uint64_t fileSize = *size;
       if (offset && !ec && fileSize < *offset + *bytes) {
-        r.error = path + ": the header declares " + humanBytes(double(*bytes)) + " of voxels but the file holds only " +
-                  humanBytes(double(fileSize > *offset ? fileSize - *offset : 0)) + "; the file is truncated";
+        r.error = path + ": the header declares " + formatByteCount(*bytes) + " of voxels but the file holds only " +
+                  formatByteCount(fileSize > *offset ? fileSize - *offset : 0) + "; the file is truncated";
         return r;
       }
     }

@@ -1,3 +1,13 @@
 # NRRD / NHDR / 3D Slicer seg.nrrd storage.
-add_library(fivrs_io_nrrd STATIC NrrdPlaceholder.cpp)
-target_link_libraries(fivrs_io_nrrd PUBLIC fivrs_core)
+find_package(ZLIB REQUIRED)
+find_package(BZip2 REQUIRED)
+add_library(fivrs_io_nrrd STATIC
+  NrrdText.cpp NrrdText.h
+  NrrdHeader.cpp NrrdHeader.h
+  NrrdLayout.cpp NrrdLayout.h
+  NrrdCompression.cpp NrrdCompression.h
+  NrrdDataReader.cpp NrrdDataReader.h NrrdPayloadIo.h NrrdTextDecoder.cpp
+  SegNrrdStorage.cpp SegNrrdStorage.h
+  NrrdReader.cpp NrrdReader.h
+  NrrdWriter.cpp NrrdWriter.h)
+target_link_libraries(fivrs_io_nrrd PUBLIC fivrs_core fivrs_io_common PRIVATE ZLIB::ZLIB BZip2::BZip2)

@@ -1,5 +1,6 @@
 // The workstation window on the demo anatomy (Xvfb): docks, persisted layout, linked views,
 // segment edits reaching every view, and bad input handled without losing anything.
+#include <QAction>
 #include <QDockWidget>
 #include <QSettings>
 #include <QTableView>
@@ -101,7 +102,7 @@ class TestMainWindow : public QObject {
       MainWindow w;
       w.show();
       QVERIFY(QTest::qWaitForWindowExposed(&w));
-      QCOMPARE(w.docks().size(), 6);
+      QCOMPARE(w.docks().size(), 7);
       QDockWidget* segments = w.dock("dock-segments");
       QDockWidget* coronal = w.dock("dock-coronal");
       QVERIFY(segments && coronal);
@@ -118,15 +119,25 @@ class TestMainWindow : public QObject {
       w.show();
       QVERIFY(QTest::qWaitForWindowExposed(&w));
       QVERIFY(w.dock("dock-segments")->isFloating());
-      QVERIFY(!w.dock("dock-coronal")->isVisible());
+      QVERIFY(!w.dock("dock-coronal")->toggleViewAction()->isChecked());
       QVERIFY(w.dock("dock-3d")->isVisible());
       w.resetLayout();
       QApplication::processEvents();
       for (QDockWidget* d : w.docks()) {
-        QVERIFY2(d->isVisible(), qPrintable(d->objectName()));
+        // Shown, or a tab behind another dock: its View menu entry is ticked either way.
+        QVERIFY2(d->toggleViewAction()->isChecked(), qPrintable(d->objectName()));
         QVERIFY2(!d->isFloating(), qPrintable(d->objectName()));
       }
     }
+  }
+
+  void loadsInTheBackground() {
+    MainWindow w;
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    w.openPathInBackground(kDemo);
+    QTRY_COMPARE_WITH_TIMEOUT(w.document()->datasetCount(), 1, 30000);
+    QVERIFY(w.document()->segmentCount() >= 7);
   }
 
   void badPathGetsAClearErrorAndKeepsWhatIsLoaded() {

@@ -1,0 +1,127 @@
+#include "NrrdReader.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <new>
+
+#include "NrrdDataReader.h"
+#include "NrrdHeader.h"
+#include "NrrdLayout.h"
+#include "SegNrrdStorage.h"
+
+namespace fivrs {
+
+namespace {
+
+// "CT.seg.nrrd" -> "CT": the name users see.
+std::string stemOf(const std::string& fileName) {
+  std::string lower = fileName;
+  for (auto& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  for (const char* ext : {".seg.nrrd", ".seg.nhdr", ".nrrd", ".nhdr"}) {
+    const std::string e(ext);
+    if (lower.size() > e.size() && lower.compare(lower.size() - e.size(), e.size(), e) == 0)
+      return fileName.substr(0, fileName.size() - e.size());
+  }
+  return std::filesystem::path(fileName).stem().string();
+}
+
+bool readSegmentation(const NrrdHeaderText& text, const NrrdInfo& info, const NrrdLayout& layout,
+                      NrrdDataReader& data, Dataset& ds, std::string* why) {
+  SegNrrdTable table = readSegNrrdTable(text);
+  const int layers = static_cast<int>(layout.listSize);
+  if (layout.listSize > 255) {
+    *why = "it has " + std::to_string(layout.listSize) + " label layers along axis " + std::to_string(layout.listAxis) +
+           "; a segmentation with that many overlapping layers is not supported";
+    return false;
+  }
+  auto seg = std::make_shared<Segmentation>(layout.geometry, layers);
+  if (layout.listAxis < 0 && info.type == ScalarType::UInt8 && !table.legacy) {
+    // The usual Slicer file: decode straight into the layer; the image is a copy of it (a copy
+    // allocates without zero-filling, cheaper than decoding into the image and copying back).
+    if (!data.readInto(seg->layer(0).bytes().data(), why)) return false;
+    ds.image = std::make_shared<Volume>(seg->layer(0));
+  } else if (layout.listAxis < 0) {
+    // One layer of another type: decode into the image (the file's type), then take its labels.
+    ds.image = std::make_shared<Volume>(layout.geometry, info.type);
+    if (!data.readInto(ds.image->bytes().data(), why)) return false;
+    if (!labelsToLayer(*ds.image, seg->layer(0), table.legacy, why)) return false;
+  } else {
+    // Several layers: scatter the interleaved elements into the layers as they are decoded.
+    auto sink = makeLayerScatterSink(*seg, layout, info.type, table.legacy);
+    if (!data.readInto(*sink, why)) return false;
+    ds.image = std::make_shared<Volume>(seg->layer(0));
+  }
+  finishSegmentTable(*seg, table);
+  ds.modality = "SEG";
+  ds.segmentation = seg;
+  ds.warnings.insert(ds.warnings.end(), table.warnings.begin(), table.warnings.end());
+  attachSegNrrdMetadata(seg, std::move(table.metadata));
+  return true;
+}
+
+}  // namespace
+
+LoadResult readNrrd(const std::string& path) {
+  LoadResult r;
+  r.path = path;
+  r.format = "nrrd";
+  std::string why;
+  auto fail = [&](const std::string& reason) {
+    r.datasets.clear();
+    r.error = path + ": " + reason;
+    return r;
+  };
+  NrrdHeaderText text;
+  NrrdInfo info;
+  NrrdLayout layout;
+  if (!readNrrdHeaderText(path, &text, &why) || !interpretNrrdHeader(text, &info, &why) ||
+      !computeNrrdLayout(info, &layout, &why))
+    return fail(why);
+  const bool seg = isSegNrrdHeader(text);
+  if (seg) r.format = "seg.nrrd";
+  if (!seg && layout.listAxis >= 0) {
+    const std::string kind = info.kinds.empty() ? "" : " (kind " + info.kinds[layout.listAxis] + ")";
+    return fail("axis " + std::to_string(layout.listAxis) + kind + " holds " + std::to_string(layout.listSize) +
+                " components per voxel (vectors, colours or a time series); only scalar volumes and 3D Slicer "
+                "segmentations load. Extract one component (e.g. 'unu slice' or 3D Slicer) and open that");
+  }
+  NrrdDataReader data(info, path, text.headerBytes);
+  if (!data.plan(&why)) return fail(why);
+
+  // Refuse what cannot fit in memory before allocating: the image, plus the label layers.
+  const std::uint64_t voxels = layout.geometry.voxelCount();
+  std::uint64_t needed = data.totalBytes();
+  if (seg) needed = layout.listAxis < 0 ? data.totalBytes() + voxels : voxels * (layout.listSize + 1);
+  const std::uint64_t available = availableMemoryBytes().value_or(0);
+  if (available > 0 && needed > available)
+    return fail("header declares " + describeDeclaredArray(info) + "; loading it needs " + formatByteCount(needed) +
+                " of memory but only " + formatByteCount(available) +
+                " is available; close other programs, or crop or downsample the volume first");
+
+  auto ds = std::make_shared<Dataset>();
+  const std::string fileName = std::filesystem::path(path).filename().string();
+  ds->id = fileName;
+  ds->name = stemOf(fileName);
+  ds->description = info.content;
+  ds->sourcePath = path;
+  ds->format = r.format;
+  ds->warnings = layout.warnings;
+  try {
+    if (seg) {
+      if (!readSegmentation(text, info, layout, data, *ds, &why)) return fail(why);
+    } else {
+      // NRRD has no modality field; "OT" (DICOM's "other") unless a custom field names one.
+      const std::string* modality = text.keyValue("modality");
+      ds->modality = modality && !modality->empty() ? *modality : "OT";
+      ds->image = std::make_shared<Volume>(layout.geometry, info.type);
+      if (!data.readInto(ds->image->bytes().data(), &why)) return fail(why);
+    }
+  } catch (const std::bad_alloc&) {
+    return fail("out of memory allocating " + formatByteCount(needed) + " for " + describeDeclaredArray(info) +
+                "; close other programs, or crop or downsample the volume first");
+  }
+  r.datasets.push_back(ds);
+  return r;
+}
+
+}  // namespace fivrs
