@@ -1,5 +1,6 @@
 #pragma once
-// One-time, thread-safe set-up of DCMTK for the reader (codecs, logging, parsing limits). Every entry point of the reader calls it; calling it again is free.
+// One-time, thread-safe set-up of DCMTK for the reader (codecs, logging, parsing limits). Every
+// entry point of the reader calls it; calling it again is free.
 namespace fivrs::dicom {
 
 // - Registers DCMTK's RLE, JPEG (baseline, extended, lossless) and JPEG-LS decoders once.

@@ -53,35 +53,36 @@ template <typename Out> inline Out clampTo(double v) {
 }
 
 // Converts n stored samples (native byte order, `Word` = the BitsAllocated word) into `out`.
+// Returns how many results had to be clamped to Out's range (0 for float outputs).
 template <typename Word, typename Out>
-void convertSamples(const void* in, std::size_t n, const SampleLayout& l, Out* out) {
+std::size_t convertSamples(const void* in, std::size_t n, const SampleLayout& l, Out* out) {
   const Word* src = static_cast<const Word*>(in);
   if (l.plain() && l.identity()) {
     for (std::size_t i = 0; i < n; ++i) out[i] = static_cast<Out>(src[i]);
-    return;
+    return 0;
   }
+  std::size_t clamped = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const int64_t s = l.plain() ? static_cast<int64_t>(src[i]) : storedValue(src[i], l);
-    if (l.identity())
-      out[i] = static_cast<Out>(s);
-    else
-      out[i] = clampTo<Out>(static_cast<double>(s) * l.slope + l.intercept);
+    const double v = l.identity() ? static_cast<double>(s) : static_cast<double>(s) * l.slope + l.intercept;
+    if constexpr (!std::is_floating_point_v<Out>)
+      clamped += (v < static_cast<double>(std::numeric_limits<Out>::lowest()) ||
+                  v > static_cast<double>(std::numeric_limits<Out>::max()));
+    out[i] = clampTo<Out>(v);
   }
+  return clamped;
 }
 
 // Dispatches on the stored word type (signedness matters for plain samples).
 template <typename Out>
-void convertFrame(const void* in, std::size_t n, const SampleLayout& l, Out* out) {
+std::size_t convertFrame(const void* in, std::size_t n, const SampleLayout& l, Out* out) {
   switch (l.bitsAllocated) {
     case 8:
-      if (l.isSigned) convertSamples<int8_t>(in, n, l, out); else convertSamples<uint8_t>(in, n, l, out);
-      break;
+      return l.isSigned ? convertSamples<int8_t>(in, n, l, out) : convertSamples<uint8_t>(in, n, l, out);
     case 16:
-      if (l.isSigned) convertSamples<int16_t>(in, n, l, out); else convertSamples<uint16_t>(in, n, l, out);
-      break;
+      return l.isSigned ? convertSamples<int16_t>(in, n, l, out) : convertSamples<uint16_t>(in, n, l, out);
     default:
-      if (l.isSigned) convertSamples<int32_t>(in, n, l, out); else convertSamples<uint32_t>(in, n, l, out);
-      break;
+      return l.isSigned ? convertSamples<int32_t>(in, n, l, out) : convertSamples<uint32_t>(in, n, l, out);
   }
 }
 

@@ -1,6 +1,7 @@
 #include "PixelDecoder.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -21,6 +22,7 @@
 #include "Jpeg2000Decoder.h"
 #include "Parallel.h"
 #include "PixelConvert.h"
+#include "io/MemoryGuard.h"
 
 namespace fivrs::dicom {
 
@@ -185,7 +187,9 @@ class FrameSource {
 
 struct TypeChoice {
   ScalarType type = ScalarType::Int16;
-  bool compact = false;  // decoded as float32, to become int16 if the values allow
+  // Integral rescale whose theoretical range exceeds int16 (CT stored as signed 16 bit): try
+  // int16 and decode again as float32 only if a value really does not fit.
+  bool optimistic = false;
   bool rescaled = false;
 };
 
@@ -213,16 +217,21 @@ TypeChoice chooseType(const std::vector<const DicomFile*>& files,
                                      : (s ? ScalarType::Int32 : ScalarType::UInt32);
   } else if (integral && lo >= -32768 && hi <= 32767) {
     t.type = ScalarType::Int16;
+  } else if (integral) {
+    t.type = ScalarType::Int16;
+    t.optimistic = true;
   } else {
     t.type = ScalarType::Float32;
-    t.compact = integral;
   }
   return t;
 }
 
+// Decodes every planned frame into vol; false when nothing decoded or (stopOnClamp) when a
+// value did not fit Out.
 template <typename Out>
 bool decodeAll(const std::vector<DicomFile>& files, const std::vector<FrameRef>& frames,
-               const SlicePlan& plan, int threads, Volume* vol, std::vector<Warning>* warnings) {
+               const SlicePlan& plan, int threads, Volume* vol, std::vector<Warning>* warnings,
+               bool stopOnClamp, bool* clampedOut) {
   const ImageGeometry& g = vol->geometry();
   const std::size_t sliceVoxels = static_cast<std::size_t>(g.dims[0]) * static_cast<std::size_t>(g.dims[1]);
   Out* out = vol->data<Out>();
@@ -242,6 +251,7 @@ bool decodeAll(const std::vector<DicomFile>& files, const std::vector<FrameRef>&
   std::vector<std::pair<int, std::vector<std::pair<int, int>>>> jobs(byFile.begin(), byFile.end());
   for (auto& j : jobs) std::sort(j.second.begin(), j.second.end());
   std::vector<std::vector<uint8_t>> scratch(static_cast<std::size_t>(std::max(1, threads)));
+  std::atomic<bool> clamped{false};
 
   parallelFor(jobs.size(), threads, [&](std::size_t ji, int worker) {
     const DicomFile& file = files[static_cast<std::size_t>(jobs[ji].first)];
@@ -251,6 +261,7 @@ bool decodeAll(const std::vector<DicomFile>& files, const std::vector<FrameRef>&
       const bool opened = src.open(&why);
       for (const auto& [frameIndex, k] : jobs[ji].second) {
         const auto ks = static_cast<std::size_t>(k);
+        if (stopOnClamp && clamped.load()) return;
         if (!opened) {
           status[ks] = Status::Failed;
           problem[ks] = baseName(file.path) + ": " + why;
@@ -275,7 +286,7 @@ bool decodeAll(const std::vector<DicomFile>& files, const std::vector<FrameRef>&
         const std::size_t got = src.read(frameIndex, buf, &why);
         const std::size_t bytesPerSample = static_cast<std::size_t>(l.bitsAllocated / 8);
         const std::size_t samples = std::min(sliceVoxels, got / bytesPerSample);
-        if (!direct && samples > 0) convertFrame(buf, samples, l, dst);
+        if (!direct && samples > 0 && convertFrame(buf, samples, l, dst) > 0) clamped = true;
         valid[ks] = samples;
         if (got == 0 && !why.empty()) {
           status[ks] = Status::Failed;
@@ -296,6 +307,8 @@ bool decodeAll(const std::vector<DicomFile>& files, const std::vector<FrameRef>&
     }
   });
 
+  *clampedOut = clamped.load();
+  if (stopOnClamp && *clampedOut) return false;
   // The fill value for gaps: the darkest decoded voxel (air in CT, background in MR). Only
   // computed when something needs filling.
   if (std::all_of(valid.begin(), valid.end(), [](std::size_t n) { return n == 0; })) return false;
@@ -344,30 +357,7 @@ bool decodeAll(const std::vector<DicomFile>& files, const std::vector<FrameRef>&
   return true;
 }
 
-// float32 -> int16 when every value is a whole number in range (integral rescale of a wide
-// stored range whose actual values are small, e.g. CT stored as signed 16 bit).
-std::shared_ptr<Volume> compactToInt16(const std::shared_ptr<Volume>& v) {
-  const float* f = v->data<float>();
-  const std::size_t n = v->voxelCount();
-  for (std::size_t i = 0; i < n; ++i)
-    if (!(f[i] >= -32768.0f && f[i] <= 32767.0f) || f[i] != std::round(f[i])) return v;
-  auto out = std::make_shared<Volume>(v->geometry(), ScalarType::Int16);
-  int16_t* d = out->data<int16_t>();
-  for (std::size_t i = 0; i < n; ++i) d[i] = static_cast<int16_t>(f[i]);
-  return out;
-}
-
 }  // namespace
-
-long long PixelDecoder::availableMemoryBytes() {
-  std::ifstream in("/proc/meminfo");
-  std::string key;
-  long long kb = 0;
-  std::string unit;
-  while (in >> key >> kb >> unit)
-    if (key == "MemAvailable:") return kb * 1024;
-  return -1;
-}
 
 std::shared_ptr<Volume> PixelDecoder::decode(const std::vector<DicomFile>& files,
                                              const std::vector<FrameRef>& frames,
@@ -389,43 +379,50 @@ std::shared_ptr<Volume> PixelDecoder::decode(const std::vector<DicomFile>& files
     return nullptr;
   }
   const TypeChoice t = chooseType(usedFiles, usedFrames);
-  const double bytes = static_cast<double>(plan.geometry.voxelCount()) * static_cast<double>(scalarSize(t.type)) *
-                       (t.compact ? 1.5 : 1.0);
-  const long long avail = availableMemoryBytes();
-  if (avail > 0 && bytes > 0.9 * static_cast<double>(avail)) {
-    *error = "cannot load " + where + ": it needs " + number(bytes / 1048576.0) + " MiB but only " +
-             number(static_cast<double>(avail) / 1048576.0) +
-             " MiB of memory are available; close other programs or load a smaller series";
-    return nullptr;
-  }
   std::shared_ptr<Volume> vol;
-  try {
-    vol = std::make_shared<Volume>(plan.geometry, t.type);
-  } catch (const std::bad_alloc&) {
-    *error = "cannot load " + where + ": out of memory for " + number(bytes / 1048576.0) +
-             " MiB; close other programs or load a smaller series";
-    return nullptr;
-  }
   bool ok = false;
-  switch (t.type) {
-    case ScalarType::UInt8: ok = decodeAll<uint8_t>(files, frames, plan, threads, vol.get(), warnings); break;
-    case ScalarType::Int8: ok = decodeAll<int8_t>(files, frames, plan, threads, vol.get(), warnings); break;
-    case ScalarType::UInt16: ok = decodeAll<uint16_t>(files, frames, plan, threads, vol.get(), warnings); break;
-    case ScalarType::Int16: ok = decodeAll<int16_t>(files, frames, plan, threads, vol.get(), warnings); break;
-    case ScalarType::UInt32: ok = decodeAll<uint32_t>(files, frames, plan, threads, vol.get(), warnings); break;
-    case ScalarType::Int32: ok = decodeAll<int32_t>(files, frames, plan, threads, vol.get(), warnings); break;
-    default: ok = decodeAll<float>(files, frames, plan, threads, vol.get(), warnings); break;
+  for (ScalarType type : {t.type, ScalarType::Float32}) {
+    vol.reset();
+    // The workstation's one memory guard (io/MemoryGuard.h): MemAvailable before allocating.
+    const auto& d = plan.geometry.dims;
+    const auto bytes = checkedVolumeBytes(static_cast<std::uint64_t>(d[0]), static_cast<std::uint64_t>(d[1]),
+                                          static_cast<std::uint64_t>(d[2]), scalarSize(type));
+    if (!bytes) {
+      *error = "cannot load " + where + ": its size " + std::to_string(d[0]) + "x" + std::to_string(d[1]) + "x" +
+               std::to_string(d[2]) + " overflows; check the files' Rows/Columns";
+      return nullptr;
+    }
+    if (!checkAllocation(*bytes, "cannot load " + where, error)) return nullptr;
+    try {
+      vol = std::make_shared<Volume>(plan.geometry, type);
+    } catch (const std::bad_alloc&) {
+      *error = "cannot load " + where + ": out of memory for " + formatByteCount(*bytes) +
+               "; close other programs or load a smaller series";
+      return nullptr;
+    }
+    std::vector<Warning> w;
+    bool clamped = false;
+    const bool stop = t.optimistic && type == ScalarType::Int16;
+    switch (type) {
+      case ScalarType::UInt8: ok = decodeAll<uint8_t>(files, frames, plan, threads, vol.get(), &w, false, &clamped); break;
+      case ScalarType::Int8: ok = decodeAll<int8_t>(files, frames, plan, threads, vol.get(), &w, false, &clamped); break;
+      case ScalarType::UInt16: ok = decodeAll<uint16_t>(files, frames, plan, threads, vol.get(), &w, false, &clamped); break;
+      case ScalarType::Int16: ok = decodeAll<int16_t>(files, frames, plan, threads, vol.get(), &w, stop, &clamped); break;
+      case ScalarType::UInt32: ok = decodeAll<uint32_t>(files, frames, plan, threads, vol.get(), &w, false, &clamped); break;
+      case ScalarType::Int32: ok = decodeAll<int32_t>(files, frames, plan, threads, vol.get(), &w, false, &clamped); break;
+      default: ok = decodeAll<float>(files, frames, plan, threads, vol.get(), &w, false, &clamped); break;
+    }
+    if (stop && clamped) continue;  // a rescaled value outside int16: decode again as float32
+    warnings->insert(warnings->end(), w.begin(), w.end());
+    break;
   }
   if (!ok) {
-    std::vector<Warning> w;
-    w.swap(*warnings);
     *error = "no pixel data could be decoded in " + where;
-    for (const Warning& x : w)
+    for (const Warning& x : *warnings)
       if (x.code == "decode-failed" || x.code == "truncated") *error += " (" + x.message + ")";
     *error += "; check that the files are complete";
     return nullptr;
   }
-  if (t.compact) vol = compactToInt16(vol);
   if (t.rescaled) {
     std::set<std::pair<double, double>> pairs;
     for (const DicomFrame* f : usedFrames) pairs.insert({f->rescaleSlope, f->rescaleIntercept});

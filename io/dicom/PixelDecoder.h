@@ -15,8 +15,8 @@
 // Problems per slice never fail the volume: pixel data shorter than Rows x Columns x
 // BitsAllocated (`truncated`) keeps the samples present and fills the rest, frames a codec
 // rejects (`decode-failed`) and slices missing from the series are filled with the minimum
-// of the decoded voxels. A volume is refused only when it does not fit in memory
-// (MemAvailable) or when no frame at all could be decoded.
+// of the decoded voxels. A volume is refused only when it does not fit in memory (MemAvailable,
+// checked with io/MemoryGuard before allocating) or when no frame at all could be decoded.
 #include <memory>
 #include <string>
 #include <vector>
@@ -36,9 +36,6 @@ class PixelDecoder {
                                         const std::vector<FrameRef>& frames,
                                         const SlicePlan& plan, int threads,
                                         std::vector<Warning>* warnings, std::string* error);
-
-  // MemAvailable from /proc/meminfo in bytes, or -1 when unknown.
-  static long long availableMemoryBytes();
 };
 
 }  // namespace fivrs::dicom

@@ -67,12 +67,13 @@ void putImagePixelModule(DcmItem& ds, const SynthImage& img) {
 
 void putPixels(DcmItem& ds, const SynthImage& img) {
   if (!img.pixelData) return;
-  const long total = static_cast<long>(img.rows) * img.columns * img.frames;
+  const long plane = static_cast<long>(img.rows) * img.columns;  // long: 65535^2 overflows int
+  const long total = plane * img.frames;
   const long n = img.pixelCount >= 0 ? img.pixelCount : total;
   if (img.bitsAllocated == 8) {
     std::vector<Uint8> v(static_cast<std::size_t>(n + (n & 1)), 0);
     for (long s = 0; s < n; ++s) {
-      const long f = s / (img.rows * img.columns), r = s % (img.rows * img.columns);
+      const long f = s / plane, r = s % plane;
       v[static_cast<std::size_t>(s)] = static_cast<Uint8>(img.value(static_cast<int>(r % img.columns),
                                                                    static_cast<int>(r / img.columns), static_cast<int>(f)));
     }
@@ -80,7 +81,7 @@ void putPixels(DcmItem& ds, const SynthImage& img) {
   } else {
     std::vector<Uint16> v(static_cast<std::size_t>(n), 0);
     for (long s = 0; s < n; ++s) {
-      const long f = s / (img.rows * img.columns), r = s % (img.rows * img.columns);
+      const long f = s / plane, r = s % plane;
       const long x = img.value(static_cast<int>(r % img.columns), static_cast<int>(r / img.columns), static_cast<int>(f));
       v[static_cast<std::size_t>(s)] = static_cast<Uint16>(x & 0xFFFF);
     }

@@ -1,6 +1,7 @@
 #pragma once
 // Tests of the DICOM reader (io/dicom): real files from shared/data (test_dicom.cpp) and
-// synthetic series written with DCMTK into temporary folders (test_dicom_synthetic.cpp).
+// synthetic series written with DCMTK into temporary folders (test_dicom_synthetic.cpp for
+// geometry and grouping, test_dicom_inputs.cpp for encodings and broken inputs).
 #include <QObject>
 #include <QTemporaryDir>
 
@@ -38,6 +39,7 @@ class TestDicom : public QObject {
   void fileWithoutMetaHeader();
   void rescaleToHounsfield();
   void rescaleFractionalGivesFloat();
+  void rescaleBeyondInt16GivesFloat();
   void withoutPixelDataRejected();
   void reportRejected();
   void truncatedPixelData();
@@ -48,6 +50,7 @@ class TestDicom : public QObject {
   void seriesOption();
   void monochrome1Noted();
   void noPatientDataInDataset();
+  void hugeHeaderRefused();
   void garbageNeverCrashes();
 
  private:
