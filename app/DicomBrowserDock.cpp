@@ -138,7 +138,7 @@ void DicomBrowserDock::scan(const QString& path) {
 
 void DicomBrowserDock::fillTree() {
   model_->removeRows(0, model_->rowCount());
-  // Patient > study > series; a study is told apart by its date and description.
+  // Patient > study (StudyInstanceUID) > series.
   std::map<std::string, QStandardItem*> patients, studies;
   for (const DicomSeriesInfo& s : series_) {
     const std::string pKey = s.patientId + "\x1f" + s.patientName;
@@ -147,7 +147,7 @@ void DicomBrowserDock::fillTree() {
       patient = new QStandardItem(QString::fromStdString(s.patientName.empty() ? "(no name)" : s.patientName));
       model_->appendRow({patient, new QStandardItem(QString::fromStdString(s.patientId))});
     }
-    const std::string sKey = pKey + "\x1f" + s.studyDate + "\x1f" + s.studyDescription;
+    const std::string sKey = pKey + "\x1f" + s.studyUid;
     QStandardItem*& study = studies[sKey];
     if (!study) {
       study = new QStandardItem(QString::fromStdString(s.studyDescription.empty() ? "(study)" : s.studyDescription));

@@ -16,7 +16,9 @@
 #include "BackgroundLoader.h"
 #include "DicomBrowserDock.h"
 #include "core/Document.h"
+#include "core/SegmentationResampler.h"
 #include "io/DataSource.h"
+#include "io/DatasetWriter.h"
 #include "widgets/DataPanel.h"
 #include "widgets/SegmentsPanel.h"
 #include "widgets/SliceView.h"
@@ -126,6 +128,14 @@ void MainWindow::buildMenus() {
   }
   recentMenu_ = file->addMenu(tr("Open &recent"));
   rebuildRecentMenu();
+  file->addAction(tr("Open segmentation for this &volume..."), this, [this] {
+    const QString path = QFileDialog::getOpenFileName(this, tr("Segmentation for the current volume"), QString(),
+                                                      tr("Segmentations (*.seg.nrrd *.nrrd *.yaml);;All files (*)"));
+    QString error;
+    if (!path.isEmpty() && !openSegmentationForActive(path, &error)) QMessageBox::warning(this, tr("Open segmentation"), error);
+  });
+  file->addSeparator();
+  file->addAction(tr("Save segmentation &as..."), QKeySequence::SaveAs, this, &MainWindow::saveSegmentationWithDialog);
   file->addSeparator();
   file->addAction(tr("Save &screenshot..."), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S), this,
                   &MainWindow::saveScreenshotWithDialog);
@@ -151,6 +161,12 @@ void MainWindow::wireViews() {
     if (d) view3D_->setCrosshair(doc->crosshair.get());
     view3D_->render();
     setWindowTitle(d ? tr("FIVRS Workstation - %1").arg(QString::fromStdString(d->name)) : tr("FIVRS Workstation"));
+  });
+  connect(doc, &Document::segmentationReplaced, this, [this, doc](int index) {
+    if (index != doc->activeIndex()) return;
+    view3D_->setDataset(nullptr);  // new labels: rebuild the 3D scene from scratch
+    view3D_->setDataset(doc->activeDataset());
+    view3D_->render();
   });
   connect(doc, &Document::segmentChanged, this, [this] {
     view3D_->updateSegmentAppearance();
@@ -205,6 +221,58 @@ void MainWindow::openWithDialog() {
       tr("Scans (*.nrrd *.nhdr *.seg.nrrd *.nii *.nii.gz *.yaml *.dcm DICOMDIR);;All files (*)"));
   if (path.isEmpty()) return;
   openPathInBackground(path);
+}
+
+bool MainWindow::openSegmentationForActive(const QString& path, QString* error) {
+  auto reference = document_->activeDataset();
+  if (!reference) {
+    if (error) *error = tr("Open a volume first; the segmentation is shown on it.");
+    return false;
+  }
+  const LoadResult result = loadDataSource(path.toStdString());
+  if (!result.ok()) {
+    if (error) *error = QString::fromStdString(result.error);
+    return false;
+  }
+  // The reference keeps its own object: work on a copy, then hand the document the result.
+  Dataset updated = *reference;
+  const std::size_t warningsBefore = reference->warnings.size();
+  std::string why;
+  if (!attachSegmentation(updated, *result.datasets.front(), &why)) {
+    if (error) *error = QString::fromStdString(why);
+    return false;
+  }
+  const bool resampled = updated.warnings.size() > warningsBefore;
+  reference->warnings = updated.warnings;
+  document_->setSegmentation(document_->activeIndex(), updated.segmentation);
+  statusBar()->showMessage(resampled
+                               ? tr("Segmentation %1 resampled onto %2 (grids differ)").arg(path, QString::fromStdString(reference->name))
+                               : tr("Segmentation %1 shown on %2").arg(path, QString::fromStdString(reference->name)),
+                           10000);
+  return true;
+}
+
+bool MainWindow::saveSegmentation(const QString& path, QString* error) {
+  auto d = document_->activeDataset();
+  std::string why = "nothing is open";
+  if (d && writeDataset(*d, path.toStdString(), &why)) return true;
+  if (error) *error = QString::fromStdString(why);
+  return false;
+}
+
+void MainWindow::saveSegmentationWithDialog() {
+  auto d = document_->activeDataset();
+  if (!d || !d->segmentation) {
+    QMessageBox::information(this, tr("Save segmentation"), tr("The current data set has no segmentation to save."));
+    return;
+  }
+  QString filter;
+  const QString path = QFileDialog::getSaveFileName(this, tr("Save segmentation"), QString::fromStdString(d->name) + ".seg.nrrd",
+                                                    tr("3D Slicer segmentation (*.seg.nrrd);;FIVRS/AMBF volume (*.yaml)"), &filter);
+  if (path.isEmpty()) return;
+  QString error;
+  if (!saveSegmentation(path, &error)) QMessageBox::warning(this, tr("Save segmentation"), error);
+  else statusBar()->showMessage(tr("Saved %1").arg(path), 10000);
 }
 
 void MainWindow::saveScreenshotWithDialog() {

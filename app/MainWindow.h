@@ -41,6 +41,10 @@ class MainWindow : public QMainWindow {
   // The same on a worker thread with progress and Cancel (menus and the Data panel use this).
   void openPathInBackground(const QString& path);
   QStringList recentPaths() const;
+  // Shows the segmentation in PATH on the active volume (resampled when the grids differ).
+  bool openSegmentationForActive(const QString& path, QString* error);
+  // Writes the active data set's segmentation (.seg.nrrd or ADF .yaml, by the ending).
+  bool saveSegmentation(const QString& path, QString* error);
 
   void resetLayout();
   // Dock arrangement and window geometry, as persisted in QSettings.
@@ -58,6 +62,7 @@ class MainWindow : public QMainWindow {
   void wireViews();
   void openWithDialog();
   void saveScreenshotWithDialog();
+  void saveSegmentationWithDialog();
   void addRecent(const QString& path);
   // Adds what a load produced; false with *error when it produced nothing.
   void onBackgroundLoadFinished(const QString& path, std::shared_ptr<const LoadResult> result);

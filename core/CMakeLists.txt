@@ -4,6 +4,7 @@ add_library(fivrs_core STATIC
   Document.cpp Document.h
   SegmentTableModel.cpp SegmentTableModel.h
   DatasetTableModel.cpp DatasetTableModel.h
-  SliceImager.cpp)
+  SliceImager.cpp
+  SegmentationResampler.cpp SegmentationResampler.h)
 target_include_directories(fivrs_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(fivrs_core PUBLIC Qt6::Core Qt6::Gui)

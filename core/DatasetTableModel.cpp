@@ -11,6 +11,7 @@ DatasetTableModel::DatasetTableModel(Document* document, QObject* parent)
   auto resetAll = [this] { beginResetModel(); endResetModel(); };
   connect(document_, &Document::datasetsChanged, this, resetAll);
   connect(document_, &Document::activeDatasetChanged, this, resetAll);
+  connect(document_, &Document::segmentationReplaced, this, resetAll);
 }
 
 int DatasetTableModel::rowCount(const QModelIndex& parent) const {

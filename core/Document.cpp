@@ -59,6 +59,14 @@ void Document::closeDataset(int index) {
   }
 }
 
+void Document::setSegmentation(int index, std::shared_ptr<Segmentation> segmentation) {
+  if (index < 0 || index >= datasetCount()) return;
+  Entry& e = datasets_[static_cast<std::size_t>(index)];
+  e.dataset->segmentation = std::move(segmentation);
+  e.voxelCounts = e.dataset->segmentation ? e.dataset->segmentation->voxelCounts() : std::vector<std::size_t>{};
+  emit segmentationReplaced(index);
+}
+
 void Document::setActiveIndex(int index) {
   if (index < -1 || index >= datasetCount() || index == active_) return;
   active_ = index;

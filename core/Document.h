@@ -26,6 +26,8 @@ class Document : public QObject {
   // Adds and activates a data set; returns its index. Counts its segment voxels once.
   int addDataset(std::shared_ptr<Dataset> dataset);
   void closeDataset(int index);
+  // Gives data set `index` another segmentation (one on its grid: see SegmentationResampler).
+  void setSegmentation(int index, std::shared_ptr<Segmentation> segmentation);
   void setActiveIndex(int index);
 
   // Voxels per segment of a data set (segments() order), counted when it was added.
@@ -50,6 +52,7 @@ class Document : public QObject {
  signals:
   void datasetsChanged();        // added, closed
   void activeDatasetChanged();   // another data set is shown (or none)
+  void segmentationReplaced(int datasetIndex);  // its whole segment table and labels changed
   void segmentChanged(int segment);  // an edit of one segment of the active data set
   // Voxels of the active data set changed inside box (labels, image or occupancy): views update
   // only that box.

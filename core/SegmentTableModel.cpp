@@ -19,6 +19,7 @@ SegmentTableModel::SegmentTableModel(Document* document, QObject* parent)
   auto resetAll = [this] { beginResetModel(); endResetModel(); };
   connect(document_, &Document::activeDatasetChanged, this, resetAll);
   connect(document_, &Document::datasetsChanged, this, resetAll);
+  connect(document_, &Document::segmentationReplaced, this, resetAll);
   connect(document_, &Document::segmentChanged, this, [this](int row) {
     emit dataChanged(index(row, 0), index(row, ColumnCount - 1));
   });

@@ -214,6 +214,7 @@ SliceView::SliceView(Document* document, SliceOrientation orientation, QWidget* 
   });
   connect(document_, &Document::activeDatasetChanged, this, &SliceView::onDatasetChanged);
   connect(document_, &Document::segmentChanged, this, [this] { refresh(); });
+  connect(document_, &Document::segmentationReplaced, this, [this] { refresh(); });
   // Observers outlive nothing: they check the view still exists.
   QPointer<SliceView> self(this);
   document_->crosshair.observe([self](const Vec3&) {

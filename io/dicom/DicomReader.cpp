@@ -245,6 +245,7 @@ std::vector<DicomSeriesInfo> scanDicomSeries(const std::string& path, const std:
     if (f) {
       s.patientName = toUtf8(f->patientName, f->characterSet);
       s.patientId = toUtf8(f->patientId, f->characterSet);
+      s.studyUid = f->studyUid;
       s.studyDate = f->studyDate;
       s.studyDescription = toUtf8(f->studyDescription, f->characterSet);
       s.modality = f->modality;

@@ -32,7 +32,7 @@ LoadResult readDicom(const std::string& path, const LoadOptions& options);
 // One series as the DICOM browser lists it (headers only, nothing decoded).
 struct DicomSeriesInfo {
   std::string patientName, patientId;  // shown in the browser only; never copied into a Dataset
-  std::string studyDate, studyDescription;
+  std::string studyUid, studyDate, studyDescription;  // the browser groups series by studyUid
   std::string seriesUid;  // what LoadOptions::seriesUid takes
   std::string modality, description, seriesNumber;
   int images = 0;  // frames in the volume (files x frames)

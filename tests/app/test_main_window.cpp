@@ -3,6 +3,7 @@
 #include <QAction>
 #include <QDockWidget>
 #include <QSettings>
+#include <QTemporaryDir>
 #include <QTableView>
 #include <QtTest>
 
@@ -129,6 +130,31 @@ class TestMainWindow : public QObject {
         QVERIFY2(!d->isFloating(), qPrintable(d->objectName()));
       }
     }
+  }
+
+  void savesAndReopensSegmentations() {
+    MainWindow w;
+    QString error;
+    QVERIFY2(w.openPath(kDemo, &error), qPrintable(error));
+    const auto counts = w.document()->segmentVoxelCounts(0);
+    QTemporaryDir dir;
+    const QString seg = dir.filePath("demo.seg.nrrd");
+    QVERIFY2(w.saveSegmentation(seg, &error), qPrintable(error));
+    QVERIFY2(w.openSegmentationForActive(seg, &error), qPrintable(error));
+    QCOMPARE(w.document()->segmentVoxelCounts(0), counts);
+    QVERIFY(!w.saveSegmentation(dir.filePath("demo.txt"), &error));
+    QVERIFY2(error.contains(".seg.nrrd"), qPrintable(error));
+
+    // The real Slicer pair: the CT and the segmentation made on it.
+    const QString data = QString(FIVRS_SHARED_DATA_DIR) + "/slicer-segmentation/";
+    QVERIFY2(w.openPath(data + "CTChest4.nrrd", &error), qPrintable(error));
+    QCOMPARE(w.document()->segmentCount(), 0);
+    QVERIFY2(w.openSegmentationForActive(data + "Segmentation.seg.nrrd", &error), qPrintable(error));
+    QCOMPARE(w.document()->segmentCount(), 7);
+    std::size_t labelled = 0;
+    for (std::size_t c : w.document()->segmentVoxelCounts(w.document()->activeIndex())) labelled += c;
+    QVERIFY(labelled > 1000);
+    QCOMPARE(w.segmentsPanel()->model()->rowCount(), 7);
   }
 
   void loadsInTheBackground() {
