@@ -20,6 +20,7 @@
 #include "io/DataSource.h"
 #include "io/DatasetWriter.h"
 #include "widgets/DataPanel.h"
+#include "widgets/RenderingPanel.h"
 #include "widgets/SegmentsPanel.h"
 #include "widgets/SliceView.h"
 #include "widgets/View3DWidget.h"
@@ -29,7 +30,7 @@ namespace fivrs {
 
 namespace {
 constexpr int kMaxRecent = 10;
-constexpr int kLayoutVersion = 1;  // bump when dock names change, so old layouts are ignored
+constexpr int kLayoutVersion = 2;  // bump when dock names change, so old layouts are ignored
 
 QDockWidget* makeDock(QMainWindow* window, const QString& title, const QString& name, QWidget* content) {
   auto* dock = new QDockWidget(title, window);
@@ -90,6 +91,7 @@ void MainWindow::buildDocks() {
   QDockWidget* dSeg = makeDock(this, tr("Segments"), "dock-segments", segments_);
   QDockWidget* dData = makeDock(this, tr("Data"), "dock-data", data_);
   QDockWidget* dDicom = makeDock(this, tr("DICOM browser"), "dock-dicom", dicom_);
+  QDockWidget* dRender = makeDock(this, tr("Rendering"), "dock-rendering", new RenderingPanel(view3D_, this));
 
   // Slicer's "four-up": 3D top left, axial top right, coronal bottom left, sagittal bottom
   // right; panels on the left.
@@ -98,6 +100,9 @@ void MainWindow::buildDocks() {
   splitDockWidget(dData, dSeg, Qt::Vertical);
   tabifyDockWidget(dData, dDicom);
   dData->raise();
+  addDockWidget(Qt::LeftDockWidgetArea, dRender);
+  tabifyDockWidget(dSeg, dRender);
+  dSeg->raise();
   addDockWidget(Qt::RightDockWidgetArea, d3);
   splitDockWidget(d3, dAx, Qt::Horizontal);
   splitDockWidget(d3, dCo, Qt::Vertical);
@@ -168,6 +173,7 @@ void MainWindow::wireViews() {
     view3D_->setDataset(doc->activeDataset());
     view3D_->render();
   });
+  connect(doc, &Document::voxelsChanged, view3D_, &View3DWidget::updateVoxels);
   connect(doc, &Document::segmentChanged, this, [this] {
     view3D_->updateSegmentAppearance();
     view3D_->render();

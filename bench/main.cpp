@@ -1,4 +1,6 @@
 // fivrs-bench [--json] [--filter REGEX]: runs the benchmarks and prints one JSON object.
+// Hidden: fivrs-bench --measure-load PATH is the child process of import_peak_memory_ratio
+// (bench_import.cpp): it loads PATH and prints its peak memory increase, nothing else.
 #include <QApplication>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -6,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <string>
 
 #include "Benchmark.h"
 #include "widgets/VtkBridgeWidget.h"
@@ -19,6 +22,8 @@ std::vector<Benchmark>& registry() {
 
 double median(std::vector<double> v) { return percentile(std::move(v), 50.0); }
 
+int measureLoadPeak(const char* path);  // bench_import.cpp
+
 double percentile(std::vector<double> v, double p) {
   if (v.empty()) return 0.0;
   std::sort(v.begin(), v.end());
@@ -31,6 +36,8 @@ double percentile(std::vector<double> v, double p) {
 }  // namespace fivrs::bench
 
 int main(int argc, char** argv) {
+  // Before QApplication: the child measures the memory of a load and must not start a GUI.
+  if (argc == 3 && std::string(argv[1]) == "--measure-load") return fivrs::bench::measureLoadPeak(argv[2]);
   fivrs::VtkBridgeWidget::installDefaultSurfaceFormat();
   QApplication app(argc, argv);
   QString filter;

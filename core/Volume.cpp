@@ -33,7 +33,7 @@ const char* scalarTypeName(ScalarType t) {
 }
 
 Volume::Volume(const ImageGeometry& geometry, ScalarType type)
-    : geometry_(geometry), type_(type), bytes_(geometry.voxelCount() * scalarSize(type), 0) {}
+    : geometry_(geometry), type_(type), bytes_(geometry.voxelCount() * scalarSize(type)) {}
 
 double Volume::valueAt(std::size_t n) const {
   return dispatchScalars(*this, [n](const auto* p) { return static_cast<double>(p[n]); });

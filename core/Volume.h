@@ -1,7 +1,11 @@
 #pragma once
 // A scalar volume: a grid and its voxels (i fastest, native byte order).
+#include <algorithm>
 #include <cstdint>
+#include <cstdlib>
+#include <new>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -25,9 +29,66 @@ template <> constexpr ScalarType scalarTypeOf<int32_t>() { return ScalarType::In
 template <> constexpr ScalarType scalarTypeOf<float>() { return ScalarType::Float32; }
 template <> constexpr ScalarType scalarTypeOf<double>() { return ScalarType::Float64; }
 
+// Allocates with calloc and leaves value-initialised elements alone: memory comes zeroed from
+// calloc, and for large blocks (fresh pages from the kernel) calloc does not write it, so a
+// 134 MB volume costs no zero-fill pass; its pages are mapped when first written, typically by
+// the reader filling it. Elements constructed with a value are written as usual.
+template <typename T> struct ZeroedAllocator {
+  using value_type = T;
+  ZeroedAllocator() = default;
+  template <typename U> ZeroedAllocator(const ZeroedAllocator<U>&) noexcept {}
+  T* allocate(std::size_t n) {
+    if (n == 0) n = 1;
+    if (void* p = std::calloc(n, sizeof(T))) return static_cast<T*>(p);
+    throw std::bad_alloc();
+  }
+  void deallocate(T* p, std::size_t) noexcept { std::free(p); }
+  template <typename U> void construct(U*) noexcept {  // already zero (see VoxelBytes::resize)
+    static_assert(std::is_trivially_default_constructible_v<U>, "ZeroedAllocator is for plain numbers");
+  }
+  template <typename U, typename... Args> void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+  template <typename U> bool operator==(const ZeroedAllocator<U>&) const noexcept { return true; }
+  template <typename U> bool operator!=(const ZeroedAllocator<U>&) const noexcept { return false; }
+};
+
+// A volume's bytes: a std::vector that is zero-initialised for free (ZeroedAllocator). It converts
+// to and compares with std::vector<uint8_t>, so code written for that type keeps working.
+class VoxelBytes : public std::vector<uint8_t, ZeroedAllocator<uint8_t>> {
+ public:
+  using Base = std::vector<uint8_t, ZeroedAllocator<uint8_t>>;
+  using Base::Base;
+  VoxelBytes() = default;
+  VoxelBytes& operator=(const std::vector<uint8_t>& v) {
+    assign(v.begin(), v.end());
+    return *this;
+  }
+  operator std::vector<uint8_t>() const { return std::vector<uint8_t>(begin(), end()); }
+  // Growing zero-fills the new bytes (in reused capacity they would keep old values).
+  void resize(size_type n) {
+    const size_type old = size();
+    const bool fresh = n > capacity();
+    Base::resize(n);
+    if (!fresh && n > old) std::fill(data() + old, data() + n, uint8_t(0));
+  }
+  void resize(size_type n, uint8_t value) { Base::resize(n, value); }
+};
+inline bool operator==(const VoxelBytes& a, const VoxelBytes& b) {
+  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin());
+}
+inline bool operator!=(const VoxelBytes& a, const VoxelBytes& b) { return !(a == b); }
+inline bool operator==(const VoxelBytes& a, const std::vector<uint8_t>& b) {
+  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin());
+}
+inline bool operator==(const std::vector<uint8_t>& a, const VoxelBytes& b) { return b == a; }
+inline bool operator!=(const VoxelBytes& a, const std::vector<uint8_t>& b) { return !(a == b); }
+inline bool operator!=(const std::vector<uint8_t>& a, const VoxelBytes& b) { return !(b == a); }
+
 class Volume {
  public:
   Volume() = default;
+  // Voxels start at zero (without a zero-fill pass, see ZeroedAllocator).
   Volume(const ImageGeometry& geometry, ScalarType type);
 
   const ImageGeometry& geometry() const { return geometry_; }
@@ -35,8 +96,8 @@ class Volume {
   ScalarType scalarType() const { return type_; }
   std::size_t voxelCount() const { return geometry_.voxelCount(); }
 
-  const std::vector<uint8_t>& bytes() const { return bytes_; }
-  std::vector<uint8_t>& bytes() { return bytes_; }
+  const VoxelBytes& bytes() const { return bytes_; }
+  VoxelBytes& bytes() { return bytes_; }
 
   template <typename T> T* data() {
     return type_ == scalarTypeOf<T>() ? reinterpret_cast<T*>(bytes_.data()) : nullptr;
@@ -55,7 +116,7 @@ class Volume {
  private:
   ImageGeometry geometry_;
   ScalarType type_ = ScalarType::UInt8;
-  std::vector<uint8_t> bytes_;
+  VoxelBytes bytes_;
 };
 
 // Calls f(const T* voxels) with the volume's voxels cast to their real type.

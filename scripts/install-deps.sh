@@ -9,6 +9,7 @@ PACKAGES=(
   libhdf5-dev libyaml-cpp-dev nlohmann-json3-dev libopenjp2-7-dev zlib1g-dev libbz2-dev
   xvfb xauth libgl1-mesa-dri mesa-utils
   python3 python3-numpy python3-pil python3-h5py
+  dcm2niix
 )
 if [ "$(id -u)" -ne 0 ]; then SUDO=sudo; else SUDO=; fi
 missing=()

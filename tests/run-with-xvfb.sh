@@ -1,10 +1,11 @@
 #!/bin/bash
 # Runs one command under its own Xvfb server with Mesa's llvmpipe, so GUI and render tests see the
 # same screen and renderer everywhere. -displayfd lets Xvfb pick a free display without races
-# between tests that ctest runs in parallel.
+# between tests that ctest runs in parallel. -noreset: a test that opens and closes a probe
+# connection must not make the server reset under the next connection.
 set -u
 dir=$(mktemp -d /tmp/fivrs-xvfb.XXXXXX)
-Xvfb -displayfd 3 -screen 0 1280x1024x24 -nolisten tcp 3>"$dir/display" 2>"$dir/log" &
+Xvfb -displayfd 3 -screen 0 1280x1024x24 -nolisten tcp -noreset 3>"$dir/display" 2>"$dir/log" &
 xpid=$!
 for _ in $(seq 200); do [ -s "$dir/display" ] && break; sleep 0.05; done
 if [ ! -s "$dir/display" ]; then echo "error: Xvfb did not start: $(tail -3 "$dir/log")" >&2; kill $xpid 2>/dev/null; exit 1; fi

@@ -1,6 +1,8 @@
 #include "View3DWidget.h"
 
+#include <QCryptographicHash>
 #include <QLayout>
+#include <QSettings>
 #include <QVBoxLayout>
 
 #include <algorithm>
@@ -28,7 +30,7 @@
 #include <vtkVolume.h>
 
 #include "VtkBridgeWidget.h"
-#include "vtk_ext/LabelVolumeRenderer.h"
+#include "vtk_ext/VolumeScene.h"
 
 namespace fivrs {
 
@@ -82,7 +84,7 @@ bool validBounds(const std::array<double, 6>& b) { return b[0] <= b[1]; }
 View3DWidget::View3DWidget(QWidget* parent)
     : QWidget(parent),
       bridge_(new VtkBridgeWidget(this)),
-      volume_(std::make_unique<LabelVolumeRenderer>()),
+      scene_(std::make_unique<VolumeScene>()),
       renderer_(vtkSmartPointer<vtkRenderer>::New()),
       overlay_(vtkSmartPointer<vtkRenderer>::New()),
       crosshair_(makeCrosshair()),
@@ -92,11 +94,10 @@ View3DWidget::View3DWidget(QWidget* parent)
   layout->addWidget(bridge_);
   connect(bridge_, &VtkBridgeWidget::frameRendered, this, &View3DWidget::frameRendered);
 
-  // 3D Slicer-like dark blue-grey gradient, darker at the bottom.
-  renderer_->GradientBackgroundOn();
-  renderer_->SetBackground(0.10, 0.11, 0.15);
-  renderer_->SetBackground2(0.33, 0.36, 0.45);
-  renderer_->AddVolume(volume_->volume());
+  VolumeScene::applyBackground(renderer_, settings_.get().background);
+  scene_->setSettings(settings_.get());
+  renderer_->AddVolume(scene_->volume());
+  settings_.observe([this](const RenderSettings& s) { applySettings(s); });
 
   // The overlay shares the camera and clears only depth, so the crosshair is never hidden by
   // the anatomy it points into. Not interactive: the styles must find the main renderer.
@@ -154,33 +155,57 @@ View3DWidget::~View3DWidget() {
 
 vtkRenderer* View3DWidget::renderer() const { return renderer_; }
 
-std::shared_ptr<const Dataset> View3DWidget::dataset() const { return volume_->dataset(); }
+std::shared_ptr<const Dataset> View3DWidget::dataset() const { return scene_->dataset(); }
+
+QString View3DWidget::settingsKey(const Dataset& dataset) {
+  // Source path and id name a data set across sessions (a DICOM folder holds several series).
+  const QByteArray id = QByteArray::fromStdString(dataset.sourcePath + "\n" + dataset.id);
+  return QStringLiteral("render3d/") +
+         QString::fromLatin1(QCryptographicHash::hash(id, QCryptographicHash::Sha1).toHex());
+}
 
 void View3DWidget::setDataset(std::shared_ptr<const Dataset> dataset) {
-  const auto previous = volume_->dataset();
+  const auto previous = scene_->dataset();
   const bool sameGrid = previous && dataset && previous->image && dataset->image &&
                         previous->geometry().sameGrid(dataset->geometry());
-  volume_->setDataset(std::move(dataset));
+  // Drop the old data set first: the settings below must not repack it for nothing.
+  scene_->setDataset(nullptr);
+  if (remember_ && dataset) {
+    RenderSettings saved = settings_.get();
+    const QVariant text = QSettings().value(settingsKey(*dataset));
+    if (text.isValid() && fromJson(text.toString().toStdString(), &saved)) {
+      restoring_ = true;
+      settings_.set(saved);
+      restoring_ = false;
+    }
+  }
+  scene_->setDataset(std::move(dataset));
   updateCrosshairGeometry();
   if (!sameGrid) resetCamera();
+  render();
+  emit datasetChanged();
+}
+
+void View3DWidget::applySettings(const RenderSettings& s) {
+  scene_->setSettings(s);
+  VolumeScene::applyBackground(renderer_, s.background);
+  if (remember_ && !restoring_ && scene_->dataset())
+    QSettings().setValue(settingsKey(*scene_->dataset()), QString::fromStdString(toJson(s)));
   render();
 }
 
 void View3DWidget::updateSegmentAppearance() {
-  volume_->updateSegmentAppearance();
+  scene_->updateSegmentAppearance();
+  render();
+}
+
+void View3DWidget::updateVoxels(const VoxelBox& box) {
+  scene_->updateVoxels(box);
   render();
 }
 
 void View3DWidget::resetCamera() {
-  std::array<double, 6> b = volume_->bounds();
-  if (!validBounds(b)) b = {-50, 50, -50, 50, -50, 50};  // empty view: a head-sized box
-  const double c[3] = {(b[0] + b[1]) / 2, (b[2] + b[3]) / 2, (b[4] + b[5]) / 2};
-  vtkCamera* camera = renderer_->GetActiveCamera();
-  camera->SetFocalPoint(c);
-  camera->SetPosition(c[0], c[1] - 1.0, c[2]);  // anterior is -y in LPS
-  camera->SetViewUp(0, 0, 1);
-  camera->SetViewAngle(30.0);
-  renderer_->ResetCamera(b.data());  // keeps the direction, fits the bounding sphere
+  scene_->resetCamera(renderer_);  // the same default view as fivrs-cli render
   render();
 }
 
@@ -198,7 +223,7 @@ bool View3DWidget::crosshairVisible() const { return crosshair_->GetVisibility()
 
 void View3DWidget::updateCrosshairGeometry() {
   // A tenth of the volume's diagonal: visible at the reset zoom, small enough not to hide much.
-  const auto b = volume_->bounds();
+  const auto b = scene_->bounds();
   double size = 20.0;
   if (validBounds(b))
     size = 0.1 * std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
@@ -223,7 +248,7 @@ bool View3DWidget::onChar(vtkObject*, unsigned long, void*) {
 void View3DWidget::onStartRender(vtkObject*, unsigned long, void*) {
   // The overlay renderer shares the camera but not the clipping range logic: include the
   // crosshair so it is not clipped when it lies outside the volume.
-  std::array<double, 6> b = volume_->bounds();
+  std::array<double, 6> b = scene_->bounds();
   if (crosshair_->GetVisibility()) {
     double cb[6];
     crosshair_->GetBounds(cb);

@@ -1,7 +1,8 @@
 #pragma once
-// The 3D view: volume rendering of the current Dataset's segments (or of its CT bone when it has
-// none), a 3D crosshair at the navigation point, and an L/P/S orientation marker. World
-// coordinates are LPS millimetres.
+// The 3D view: the current Dataset drawn by vtk_ext/VolumeScene (segments as smooth iso-surfaces,
+// optionally over the CT, or CT volume rendering), a 3D crosshair at the navigation point, and an
+// L/P/S orientation marker. World coordinates are LPS millimetres. How it draws is a
+// RenderSettings property (the Rendering dock edits it), remembered per data set.
 #include <memory>
 
 #include <QImage>
@@ -10,6 +11,8 @@
 #include <vtkSmartPointer.h>
 
 #include "core/Dataset.h"
+#include "core/Property.h"
+#include "vtk_ext/RenderSettings.h"
 
 class vtkAssembly;
 class vtkObject;
@@ -18,7 +21,7 @@ class vtkRenderer;
 
 namespace fivrs {
 
-class LabelVolumeRenderer;
+class VolumeScene;
 class VtkBridgeWidget;
 
 class View3DWidget : public QWidget {
@@ -32,8 +35,20 @@ class View3DWidget : public QWidget {
   void setDataset(std::shared_ptr<const Dataset> dataset);
   std::shared_ptr<const Dataset> dataset() const;
 
-  // Call after editing visible3D/opacity/colour of segments; schedules a repaint.
+  // Call after editing visible3D/opacity/colour of segments; schedules a repaint. No upload.
   void updateSegmentAppearance();
+
+  // Voxels of the shown data set changed inside box (Document::voxelsChanged: drilling, replay):
+  // repacks that box and uploads only it at the next frame.
+  void updateVoxels(const fivrs::VoxelBox& box);
+
+  // How the view draws. Setting it re-renders; with rememberSettings() on, the value is also
+  // saved for the shown data set and restored when that data set is shown again.
+  Property<RenderSettings>& renderSettings() { return settings_; }
+  void setRememberSettings(bool remember) { remember_ = remember; }
+  bool rememberSettings() const { return remember_; }
+  // The QSettings key a data set's render settings are kept under (by source path and id).
+  static QString settingsKey(const Dataset& dataset);
 
   // 3D Slicer's default view: from anterior (camera on -y), superior (+z) up, whole volume in view.
   void resetCamera();
@@ -51,18 +66,24 @@ class View3DWidget : public QWidget {
 
   VtkBridgeWidget* bridge() const { return bridge_; }
   vtkRenderer* renderer() const;
-  LabelVolumeRenderer& volumeRenderer() { return *volume_; }
+  VolumeScene& scene() { return *scene_; }
 
  signals:
   void frameRendered();
+  // After setDataset (the Rendering dock enables what the new data set can show).
+  void datasetChanged();
 
  private:
   bool onChar(vtkObject*, unsigned long, void*);
   void onStartRender(vtkObject*, unsigned long, void*);
   void updateCrosshairGeometry();
+  void applySettings(const RenderSettings& s);
 
   VtkBridgeWidget* bridge_ = nullptr;
-  std::unique_ptr<LabelVolumeRenderer> volume_;
+  std::unique_ptr<VolumeScene> scene_;
+  Property<RenderSettings> settings_;
+  bool remember_ = true;
+  bool restoring_ = false;  // applying a data set's saved settings: do not save them back
   vtkSmartPointer<vtkRenderer> renderer_;  // layer 0: background and volume
   vtkSmartPointer<vtkRenderer> overlay_;   // layer 1: crosshair, same camera, drawn on top
   vtkSmartPointer<vtkAssembly> crosshair_;

@@ -21,17 +21,10 @@ namespace {
 
 using Rgba = std::array<uint8_t, 4>;
 
-struct AdfVolume {
-  std::string name;
-  fs::path imageDir;
-  std::string prefix, format;
-  int count = 0;
-  Vec3 dimensionsM{0, 0, 0};
-};
+using AdfVolume = AdfVolumeInfo;
 
 // The first VOLUME block named in `volumes:`; throws with a message naming the missing key.
-AdfVolume parseAdf(const std::string& yamlPath) {
-  const YAML::Node root = YAML::LoadFile(yamlPath);
+AdfVolume parseAdf(const YAML::Node& root, const fs::path& baseDir) {
   const YAML::Node volumes = root["volumes"];
   if (!volumes || !volumes.IsSequence() || volumes.size() == 0)
     throw std::runtime_error("no 'volumes:' list; an ADF volume file names its volumes there");
@@ -44,7 +37,7 @@ AdfVolume parseAdf(const std::string& yamlPath) {
   if (!images) throw std::runtime_error("volume '" + key + "' has no 'images:' block (only PNG/JPG stacks are supported)");
   for (const char* k : {"path", "prefix", "format", "count"})
     if (!images[k]) throw std::runtime_error(std::string("volume '") + key + "' images lack '" + k + "'");
-  a.imageDir = fs::path(yamlPath).parent_path() / images["path"].as<std::string>();
+  a.imageDir = (baseDir / images["path"].as<std::string>()).string();
   a.prefix = images["prefix"].as<std::string>();
   a.format = images["format"].as<std::string>();
   a.count = images["count"].as<int>();
@@ -57,7 +50,7 @@ AdfVolume parseAdf(const std::string& yamlPath) {
 }
 
 fs::path slicePath(const AdfVolume& a, int index) {
-  return a.imageDir / (a.prefix + std::to_string(index) + "." + a.format);
+  return fs::path(a.imageDir) / (a.prefix + std::to_string(index) + "." + a.format);
 }
 
 std::optional<ColorTable> findColorTable(const fs::path& yamlDir, std::vector<Warning>* warnings) {
@@ -86,6 +79,16 @@ int tableLabel(const ColorTable& t, std::size_t entry) {
 
 }  // namespace
 
+bool parseAdfText(const std::string& yaml, const std::string& baseDir, AdfVolumeInfo* out, std::string* error) {
+  try {
+    *out = parseAdf(YAML::Load(yaml), fs::path(baseDir));
+    return true;
+  } catch (const std::exception& e) {
+    if (error) *error = e.what();
+    return false;
+  }
+}
+
 bool isAdfYaml(const std::string& path) {
   const std::string ext = fs::path(path).extension().string();
   return ext == ".yaml" || ext == ".yml" || ext == ".adf";
@@ -97,7 +100,7 @@ LoadResult readAdf(const std::string& yamlPath) {
   r.format = "adf-png";
   AdfVolume a;
   try {
-    a = parseAdf(yamlPath);
+    a = parseAdf(YAML::LoadFile(yamlPath), fs::path(yamlPath).parent_path());
   } catch (const std::exception& e) {
     r.error = yamlPath + ": not a readable ADF volume file: " + e.what();
     return r;
@@ -120,7 +123,7 @@ LoadResult readAdf(const std::string& yamlPath) {
   g.dims = {size.width(), size.height(), slices};
   for (int k = 0; k < 3; ++k) g.spacing[k] = a.dimensionsM[k] * 1000.0 / g.dims[k];
   std::string memoryError;
-  if (!checkAllocation(g.voxelCount() * 2, yamlPath, &memoryError)) {
+  if (!checkAllocation(g.voxelCount(), yamlPath, &memoryError)) {
     r.error = memoryError;
     return r;
   }
@@ -200,8 +203,9 @@ LoadResult readAdf(const std::string& yamlPath) {
   if (merged > 0)
     d->warnings.push_back({"merged-colors", std::to_string(merged) + " near-duplicate colour(s) joined the closest named segment"});
   std::sort(segments.begin(), segments.end(), [](const Segment& x, const Segment& y) { return x.labelValue < y.labelValue; });
-  d->segmentation = std::make_shared<Segmentation>(g, 1);
-  d->segmentation->layer(0).bytes() = d->image->bytes();
+  // The image IS the label layer (one buffer, no copy).
+  d->segmentation = std::make_shared<Segmentation>(g, 0);
+  d->segmentation->addLayer(d->image);
   d->segmentation->segments() = segments;
   r.datasets.push_back(d);
   return r;

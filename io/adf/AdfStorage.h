@@ -12,11 +12,25 @@
 //
 // Writing: the PNG stack, the YAML and a labels.json with names, colours and label values, so
 // the simulator can load the anatomy and this reader gets the names back.
+#include <array>
 #include <string>
 
 #include "io/DataSource.h"
 
 namespace fivrs {
+
+// What an ADF YAML says about its first volume (the first name in `volumes:`).
+struct AdfVolumeInfo {
+  std::string name;
+  std::string imageDir;  // the images' folder, `path:` resolved against the YAML's folder
+  std::string prefix, format;
+  int count = 0;  // an upper bound on the slices (see above)
+  std::array<double, 3> dimensionsM{0, 0, 0};  // physical size in metres, each in (0, 10]
+};
+
+// Parses ADF YAML text; `baseDir` is the folder relative image paths start from. False with
+// *error saying which key is missing or wrong (no path prefix). Never throws.
+bool parseAdfText(const std::string& yaml, const std::string& baseDir, AdfVolumeInfo* out, std::string* error);
 
 bool isAdfYaml(const std::string& path);
 LoadResult readAdf(const std::string& yamlPath);

@@ -1,8 +1,14 @@
 #include "NrrdReader.h"
 
+#include <sys/mman.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cstdint>
 #include <filesystem>
 #include <new>
+#include <system_error>
+#include <thread>
 
 #include "NrrdDataReader.h"
 #include "NrrdHeader.h"
@@ -12,6 +18,47 @@
 namespace fivrs {
 
 namespace {
+
+#ifndef MADV_POPULATE_WRITE
+#define MADV_POPULATE_WRITE 23  // Linux 5.14; older kernels answer EINVAL and nothing happens
+#endif
+
+// Volumes are allocated without being written (ZeroedAllocator), so the decoder's first write to
+// each page costs a page fault in which the kernel maps and zeroes it: for a 512^3 volume about
+// half as long again as inflating it. This maps the pages from a second thread while the decoder
+// fills the buffer; MADV_POPULATE_WRITE does not change what the pages hold, so it is safe while
+// the decoder writes. Big buffers only, and only with a second core; the destructor joins.
+class ConcurrentPrefault {
+ public:
+  ConcurrentPrefault(std::uint8_t* data, std::size_t size) {
+    if (size < (32u << 20) || std::thread::hardware_concurrency() < 2) return;
+    const long pageSize = ::sysconf(_SC_PAGESIZE);
+    if (pageSize <= 0) return;
+    const auto page = static_cast<std::uintptr_t>(pageSize);
+    const std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(data) + page - 1) / page * page;
+    const std::uintptr_t end = (reinterpret_cast<std::uintptr_t>(data) + size) / page * page;
+    if (end <= begin) return;
+    try {
+      thread_ = std::thread([begin, end] { ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_POPULATE_WRITE); });
+    } catch (const std::system_error&) {
+      // no thread: the decoder's own page faults map the pages
+    }
+  }
+  ~ConcurrentPrefault() {
+    if (thread_.joinable()) thread_.join();
+  }
+  ConcurrentPrefault(const ConcurrentPrefault&) = delete;
+  ConcurrentPrefault& operator=(const ConcurrentPrefault&) = delete;
+
+ private:
+  std::thread thread_;
+};
+
+// Decodes the whole array into `v`, mapping its pages concurrently (see above).
+bool readIntoVolume(NrrdDataReader& data, Volume& v, std::string* why) {
+  ConcurrentPrefault prefault(v.bytes().data(), v.bytes().size());
+  return data.readInto(v.bytes().data(), why);
+}
 
 // "CT.seg.nrrd" -> "CT": the name users see.
 std::string stemOf(const std::string& fileName) {
@@ -34,22 +81,30 @@ bool readSegmentation(const NrrdHeaderText& text, const NrrdInfo& info, const Nr
            "; a segmentation with that many overlapping layers is not supported";
     return false;
   }
-  auto seg = std::make_shared<Segmentation>(layout.geometry, layers);
+  std::shared_ptr<Segmentation> seg;
   if (layout.listAxis < 0 && info.type == ScalarType::UInt8 && !table.legacy) {
-    // The usual Slicer file: decode straight into the layer; the image is a copy of it (a copy
-    // allocates without zero-filling, cheaper than decoding into the image and copying back).
-    if (!data.readInto(seg->layer(0).bytes().data(), why)) return false;
-    ds.image = std::make_shared<Volume>(seg->layer(0));
+    // The usual Slicer file: decode straight into the layer, which is also the image: one
+    // buffer, so an edit of the labels is an edit of the image (the image of a seg file IS its
+    // labels).
+    auto labels = std::make_shared<Volume>(layout.geometry, ScalarType::UInt8);
+    if (!readIntoVolume(data, *labels, why)) return false;
+    seg = std::make_shared<Segmentation>(layout.geometry, 0);
+    seg->addLayer(labels);
+    ds.image = labels;
   } else if (layout.listAxis < 0) {
-    // One layer of another type: decode into the image (the file's type), then take its labels.
+    // One layer of another type (or legacy values to binarize): decode into the image (the
+    // file's type), then take its labels.
+    seg = std::make_shared<Segmentation>(layout.geometry, 1);
     ds.image = std::make_shared<Volume>(layout.geometry, info.type);
-    if (!data.readInto(ds.image->bytes().data(), why)) return false;
+    if (!readIntoVolume(data, *ds.image, why)) return false;
     if (!labelsToLayer(*ds.image, seg->layer(0), table.legacy, why)) return false;
   } else {
-    // Several layers: scatter the interleaved elements into the layers as they are decoded.
+    // Several layers: scatter the interleaved elements into the layers as they are decoded;
+    // the image is layer 0.
+    seg = std::make_shared<Segmentation>(layout.geometry, layers);
     auto sink = makeLayerScatterSink(*seg, layout, info.type, table.legacy);
     if (!data.readInto(*sink, why)) return false;
-    ds.image = std::make_shared<Volume>(seg->layer(0));
+    ds.image = seg->layerPtr(0);
   }
   finishSegmentTable(*seg, table);
   ds.modality = "SEG";
@@ -88,10 +143,13 @@ LoadResult readNrrd(const std::string& path) {
   NrrdDataReader data(info, path, text.headerBytes);
   if (!data.plan(&why)) return fail(why);
 
-  // Refuse what cannot fit in memory before allocating: the image, plus the label layers.
+  // Refuse what cannot fit in memory before allocating: the image, plus the label layers (a
+  // uint8 3-D file's or a layered file's image is its layer 0, no extra memory).
   const std::uint64_t voxels = layout.geometry.voxelCount();
   std::uint64_t needed = data.totalBytes();
-  if (seg) needed = layout.listAxis < 0 ? data.totalBytes() + voxels : voxels * (layout.listSize + 1);
+  if (seg) needed = layout.listAxis >= 0 ? voxels * layout.listSize
+                    : info.type == ScalarType::UInt8 && !text.keyValue("Segmentation_Extent") ? data.totalBytes()
+                                                                                : data.totalBytes() + voxels;
   const std::uint64_t available = availableMemoryBytes().value_or(0);
   if (available > 0 && needed > available)
     return fail("header declares " + describeDeclaredArray(info) + "; loading it needs " + formatByteCount(needed) +
@@ -114,7 +172,7 @@ LoadResult readNrrd(const std::string& path) {
       const std::string* modality = text.keyValue("modality");
       ds->modality = modality && !modality->empty() ? *modality : "OT";
       ds->image = std::make_shared<Volume>(layout.geometry, info.type);
-      if (!data.readInto(ds->image->bytes().data(), &why)) return fail(why);
+      if (!readIntoVolume(data, *ds->image, &why)) return fail(why);
     }
   } catch (const std::bad_alloc&) {
     return fail("out of memory allocating " + formatByteCount(needed) + " for " + describeDeclaredArray(info) +

@@ -219,8 +219,10 @@ void finishSegmentTable(Segmentation& segmentation, SegNrrdTable& table) {
     }
     kept.push_back(s);
   }
-  if (table.segments.empty()) {
-    // No segment table: one segment per label present, named as Slicer names them.
+  if (kept.empty()) {
+    // No segment table (or none of its segments can exist): one segment per label present,
+    // named as Slicer names them. Also what reading back a written file gives, since a file
+    // without usable segments is written without any.
     for (int l = 0; l < segmentation.layerCount(); ++l) {
       std::array<bool, 256> present{};
       const Volume& layer = segmentation.layer(l);

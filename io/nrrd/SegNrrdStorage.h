@@ -51,8 +51,8 @@ struct SegNrrdTable {
 SegNrrdTable readSegNrrdTable(const NrrdHeaderText& text);
 
 // Drops segments whose layer or label cannot exist (with a warning), and, like Slicer, makes
-// one segment per label value found when the file names none (a plain labelmap saved as
-// .seg.nrrd).
+// one segment per label value found when the file names none, or none that can exist (a plain
+// labelmap saved as .seg.nrrd).
 void finishSegmentTable(Segmentation& segmentation, SegNrrdTable& table);
 
 // Copies an integer label volume into a uint8 layer; fails for values outside 0..255.

@@ -103,7 +103,7 @@ class TestMainWindow : public QObject {
       MainWindow w;
       w.show();
       QVERIFY(QTest::qWaitForWindowExposed(&w));
-      QCOMPARE(w.docks().size(), 7);
+      QCOMPARE(w.docks().size(), 8);
       QDockWidget* segments = w.dock("dock-segments");
       QDockWidget* coronal = w.dock("dock-coronal");
       QVERIFY(segments && coronal);
@@ -112,7 +112,7 @@ class TestMainWindow : public QObject {
       coronal->close();
       QApplication::processEvents();
       w.close();  // persists the layout
-      saved = w.saveState(1);
+      saved = w.saveState(2);
     }
     {
       MainWindow w;

@@ -2,8 +2,13 @@
 // the VTK objects say. A synthetic 64^3 head: a red sphere (label 1) at the centre and a green box
 // (label 2) on the patient's left (+x), so orientation mistakes move colours across the frame.
 #include <QApplication>
+#include <QCheckBox>
+#include <QComboBox>
 #include <QElapsedTimer>
 #include <QMouseEvent>
+#include <QSettings>
+#include <QSpinBox>
+#include <QStandardItemModel>
 #include <QTest>
 #include <QWheelEvent>
 
@@ -18,7 +23,9 @@
 #include <vtkVolume.h>
 
 #include "ImageCompare.h"
-#include "vtk_ext/LabelVolumeRenderer.h"
+#include "support/GuiTestMain.h"
+#include "vtk_ext/VolumeScene.h"
+#include "widgets/RenderingPanel.h"
 #include "widgets/View3DWidget.h"
 #include "widgets/VtkBridgeWidget.h"
 
@@ -75,7 +82,8 @@ std::shared_ptr<Dataset> makeDataset(int n, bool withLabels, const Direction& di
   return d;
 }
 
-bool isRed(QRgb c) { return qRed(c) > 90 && qRed(c) > 2 * qGreen(c) && qRed(c) > 2 * qBlue(c); }
+// Red hue at any brightness: the sphere's side away from the key light is dark but still red.
+bool isRed(QRgb c) { return qRed(c) > 40 && qRed(c) > 2 * qGreen(c) && qRed(c) > 2 * qBlue(c); }
 bool isGreen(QRgb c) {
   return qGreen(c) > 70 && qGreen(c) > 1.6 * qRed(c) && qGreen(c) > 1.4 * qBlue(c);
 }
@@ -116,6 +124,10 @@ QPointF project(vtkRenderer* ren, const Vec3& p, int height) {
 }
 
 double meanDiff(const QImage& a, const QImage& b) { return test::compareImages(a, b).meanAbsDiff; }
+
+int maxChannelDiff(QRgb a, QRgb b) {
+  return std::max({std::abs(qRed(a) - qRed(b)), std::abs(qGreen(a) - qGreen(b)), std::abs(qBlue(a) - qBlue(b))});
+}
 
 // FIVRS_TEST_ARTIFACTS=<dir> keeps the interesting frames for a human to look at.
 void keep(const QImage& img, const char* name) {
@@ -162,7 +174,7 @@ class TestView3D : public QObject {
     background_ = grab();
     QCOMPARE(background_.size(), QSize(400, 400));
     QVERIFY(frames >= 1);
-    QCOMPARE(view_->volumeRenderer().mode(), LabelVolumeRenderer::Mode::Empty);
+    QCOMPARE(view_->scene().mode(), VolumeScene::Mode::Empty);
     // Gradient: darker at the bottom than at the top, and opaque (alpha forced to 1).
     const QRgb top = background_.pixel(200, 5), bottom = background_.pixel(200, 394);
     QVERIFY2(qBlue(top) > qBlue(bottom) + 20, "expected a vertical gradient");
@@ -172,7 +184,7 @@ class TestView3D : public QObject {
 
   void rendersLabels() {
     view_->setDataset(labels_);
-    QCOMPARE(view_->volumeRenderer().mode(), LabelVolumeRenderer::Mode::Labels);
+    QCOMPARE(view_->scene().mode(), VolumeScene::Mode::Labels);
     reference_ = grab();
     keep(reference_, "labels");
     const PixelStats s = stats(reference_, background_);
@@ -203,21 +215,29 @@ class TestView3D : public QObject {
   void appearanceEditKeepsTexture() {
     showLabels();
     grab();  // the labels are in the texture now
+    UploadStats before = view_->scene().uploader().stats();
     // Proof that updateSegmentAppearance does not upload the labels again: voxels changed behind
-    // VTK's back (no Modified) stay invisible through an appearance edit.
+    // the view's back (no updateVoxels) stay invisible through an appearance edit.
     uint8_t* lab = labels_->segmentation->layer(0).data<uint8_t>();
     const std::vector<uint8_t> saved(lab, lab + labels_->segmentation->layer(0).voxelCount());
     std::replace(lab, lab + saved.size(), uint8_t(2), uint8_t(0));  // erase the box in memory
     labels_->segmentation->segments()[1].opacity = 0.99;
     view_->updateSegmentAppearance();
     QVERIFY(stats(grab(), background_).green > 200);  // still drawn from the old texture
-    vtkDataSet* input = view_->volumeRenderer().volume()->GetMapper()->GetDataSetInput();
-    input->Modified();  // the control: an upload shows the edited memory (zero-copy wrap)
+    const UploadStats& after = view_->scene().uploader().stats();
+    QCOMPARE(after.partialUploads, before.partialUploads);
+    QCOMPARE(after.fullUploads, before.fullUploads);
+    // The control: telling the view where voxels changed shows the edit, uploading only that box.
+    const VoxelBox boxLabel{{49, 22, 22}, {61, 41, 41}};  // around the green box (x 20..29 mm)
+    view_->updateVoxels(boxLabel);
     QCOMPARE(stats(grab(), background_).green, 0);
+    QCOMPARE(after.partialUploads, before.partialUploads + 1);
+    QCOMPARE(after.fullUploads, before.fullUploads);
+    QVERIFY(after.partialBytes - before.partialBytes < 64u * 64 * 64 * 4 / 8);
     std::copy(saved.begin(), saved.end(), lab);
     labels_->segmentation->segments()[1].opacity = 1.0;
     view_->updateSegmentAppearance();
-    input->Modified();
+    view_->updateVoxels(boxLabel);
     QVERIFY(meanDiff(grab(), reference_) < 0.1);
   }
 
@@ -269,7 +289,7 @@ class TestView3D : public QObject {
     cam->GetViewUp(up);
     QVERIFY(std::abs(dop[1] - 1.0) < 1e-9);  // looking from anterior toward posterior (+y)
     QVERIFY(std::abs(up[2] - 1.0) < 1e-9);   // superior up
-    const auto b = view_->volumeRenderer().bounds();
+    const auto b = view_->scene().bounds();
     const Vec3 centre{(b[0] + b[1]) / 2, (b[2] + b[3]) / 2, (b[4] + b[5]) / 2};
     const QPointF c = project(view_->renderer(), centre, img.height());
     QVERIFY2(std::abs(c.x() - 199.5) < 1.5 && std::abs(c.y() - 199.5) < 1.5,
@@ -348,7 +368,7 @@ class TestView3D : public QObject {
     QFETCH(Direction, direction);
     auto ds = makeDataset(64, true, direction);
     view_->setDataset(ds);
-    const auto b = view_->volumeRenderer().bounds();
+    const auto b = view_->scene().bounds();
     for (int e = 0; e < 6; ++e) QVERIFY(std::abs(std::abs(b[e]) - 31.5) < 1e-6);
     const QImage img = grab();
     const test::ImageDiff d = test::compareImages(img, reference_);
@@ -363,7 +383,7 @@ class TestView3D : public QObject {
     showLabels();
     auto ct = makeDataset(64, false);
     view_->setDataset(ct);
-    QCOMPARE(view_->volumeRenderer().mode(), LabelVolumeRenderer::Mode::Image);
+    QCOMPARE(view_->scene().mode(), VolumeScene::Mode::Dvr);  // no segments: the CT, bone preset
     const QImage img = grab();
     keep(img, "ct_bone");
     const PixelStats s = stats(img, background_);
@@ -376,16 +396,21 @@ class TestView3D : public QObject {
   }
 
   void nullDatasetIsSafe() {
-    LabelVolumeRenderer standalone;
+    VolumeScene standalone;
     standalone.updateSegmentAppearance();
-    standalone.setSampleDistance(0.3);
+    standalone.updateVoxels({{0, 0, 0}, {3, 3, 3}});
+    RenderSettings s;
+    s.sampleDistance = 0.3;
+    standalone.setSettings(s);
     QCOMPARE(standalone.bounds()[0] > standalone.bounds()[1], true);
     standalone.setDataset(labels_);
     QCOMPARE(standalone.sampleDistance(), 0.3);  // a chosen distance survives a new dataset
-    standalone.setSampleDistance(0);
+    s.sampleDistance = 0;
+    standalone.setSettings(s);
     QCOMPARE(standalone.sampleDistance(), 0.5);  // default: half the 1 mm spacing
     standalone.setDataset(nullptr);
     QCOMPARE(standalone.volume()->GetVisibility(), 0);
+    view_->updateVoxels({{0, 0, 0}, {100, 100, 100}});  // clamped to the grid, harmless
 
     // A view that goes away releases the dataset and tears down cleanly, shown or never shown.
     auto ds = makeDataset(32, true);
@@ -453,13 +478,131 @@ class TestView3D : public QObject {
       view_->updateSegmentAppearance();
       const double edit = msPerFrame(1), edited = msPerFrame(3);
       // What a texture re-upload costs, for comparison with the edit above.
-      view_->volumeRenderer().volume()->GetMapper()->GetDataSetInput()->Modified();
+      view_->scene().volume()->GetMapper()->GetDataSetInput()->Modified();
       const double reupload = msPerFrame(1);
       qInfo("%d^3 labels, 400x400: first frame %.0f ms, then %.0f ms; sphere hidden: first %.0f "
             "ms, then %.0f ms; after Modified() (re-upload) %.0f ms",
             n, first, steady, edit, edited, reupload);
     }
     view_->setDataset(labels_);
+  }
+
+  void renderSettingsApplyAndAreRememberedPerDataset() {
+    showLabels();
+    const RenderSettings defaults = view_->renderSettings().get();
+    RenderSettings flat = defaults;
+    flat.smoothingN = 0;
+    flat.shadows = false;
+    flat.background = Background::Black;
+    view_->renderSettings().set(flat);
+    const QImage img = grab();
+    QVERIFY(meanDiff(img, reference_) > 1.0);
+    QCOMPARE(qRed(img.pixel(200, 5)) + qGreen(img.pixel(200, 5)) + qBlue(img.pixel(200, 5)), 0);
+    QVERIFY(QSettings().contains(View3DWidget::settingsKey(*labels_)));
+    // Another data set keeps its own settings (here: none saved yet, so the current ones) ...
+    auto other = makeDataset(32, true);
+    other->sourcePath = "elsewhere.nrrd";
+    view_->setDataset(other);
+    RenderSettings mine = view_->renderSettings().get();
+    mine.lighting = Lighting::Matcap;
+    view_->renderSettings().set(mine);
+    // ... and coming back restores what was chosen for the first one.
+    view_->setDataset(labels_);
+    QVERIFY(view_->renderSettings().get() == flat);
+    view_->setDataset(other);
+    QCOMPARE(view_->renderSettings().get().lighting, Lighting::Matcap);
+    // Not remembering: nothing is written.
+    view_->setRememberSettings(false);
+    auto third = makeDataset(32, true);
+    third->sourcePath = "third.nrrd";
+    view_->setDataset(third);
+    view_->renderSettings().set(defaults);
+    QVERIFY(!QSettings().contains(View3DWidget::settingsKey(*third)));
+    view_->setRememberSettings(true);
+    view_->setDataset(labels_);
+    view_->renderSettings().set(defaults);
+    QVERIFY(meanDiff(grab(), reference_) < 0.1);
+  }
+
+  void carvingUpdatesOnlyTheBox() {
+    showLabels();
+    auto ds = makeDataset(64, true);
+    view_->setDataset(ds);
+    const QImage before = grab();
+    view_->scene().uploader().resetStats();
+    // Drill a 6 mm hole into the front of the sphere (anterior: -y), as the simulator would.
+    ds->occupancy = std::make_shared<Volume>(ds->geometry(), ScalarType::UInt8);
+    std::fill(ds->occupancy->bytes().begin(), ds->occupancy->bytes().end(), uint8_t(255));
+    VoxelBox box;
+    const ImageGeometry& g = ds->geometry();
+    for (int k = 0; k < 64; ++k)
+      for (int j = 0; j < 64; ++j)
+        for (int i = 0; i < 64; ++i) {
+          const Vec3 p = g.indexToPhysical({double(i), double(j), double(k)});
+          if (p[0] * p[0] + (p[1] + 19) * (p[1] + 19) + p[2] * p[2] < 36) {
+            ds->occupancy->data<uint8_t>()[g.linearIndex(i, j, k)] = 0;
+            box.merge({{i, j, k}, {i, j, k}});
+          }
+        }
+    view_->updateVoxels(box);
+    const QImage after = grab();
+    keep(after, "carved");
+    const UploadStats& st = view_->scene().uploader().stats();
+    QCOMPARE(st.fullUploads, std::uint64_t(0));
+    QCOMPARE(st.partialUploads, std::uint64_t(1));
+    QVERIFY(st.partialBytes < 64u * 64 * 64 * 4 / 20);
+    // The hole shows in the middle of the frame and nowhere far from it.
+    QVERIFY(maxChannelDiff(after.pixel(200, 200), before.pixel(200, 200)) > 10);
+    QVERIFY(test::compareImages(after.copy(0, 0, 400, 120), before.copy(0, 0, 400, 120), 8).fractionDiffering == 0);
+    view_->setDataset(labels_);
+  }
+
+  void renderingPanelIsAViewOnTheSettings() {
+    showLabels();
+    RenderingPanel panel(view_.get());
+    panel.resize(320, 640);
+    panel.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&panel));
+    auto* n = panel.findChild<QSpinBox*>();
+    QVERIFY(n);
+    QCOMPARE(n->value(), view_->renderSettings().get().smoothingN);
+    n->setValue(1);  // widget -> model
+    QCOMPARE(view_->renderSettings().get().smoothingN, 1);
+    RenderSettings s = view_->renderSettings().get();
+    s.smoothingN = 4;
+    s.shadows = false;
+    view_->renderSettings().set(s);  // model -> widget
+    QCOMPARE(n->value(), 4);
+    QCheckBox* shadows = nullptr;
+    for (QCheckBox* c : panel.findChildren<QCheckBox*>())
+      if (c->text() == "Shadows") shadows = c;
+    QVERIFY(shadows && !shadows->isChecked());
+    shadows->click();
+    QVERIFY(view_->renderSettings().get().shadows);
+    // The transfer-function editor: a click adds a point, which makes the preset "edited".
+    auto* tf = panel.findChild<TransferFunctionEditor*>();
+    QVERIFY(tf);
+    QComboBox* mode = panel.findChildren<QComboBox*>().first();
+    mode->setCurrentIndex(2);
+    emit mode->activated(2);
+    QCOMPARE(view_->renderSettings().get().mode, RenderMode::Dvr);
+    QCOMPARE(view_->scene().mode(), VolumeScene::Mode::Dvr);
+    const std::size_t points = tf->points().size();
+    QTest::mouseClick(tf, Qt::LeftButton, {}, QPoint(tf->width() / 2, tf->height() / 2));
+    QCOMPARE(view_->renderSettings().get().transfer.size(), points + 1);
+    keep(panel.grab().toImage(), "rendering_panel");
+    // A label-only data set offers no CT modes.
+    auto segOnly = makeDataset(32, true);
+    segOnly->modality = "SEG";
+    segOnly->image = std::make_shared<Volume>(segOnly->segmentation->layer(0));
+    view_->setDataset(segOnly);
+    auto* model = qobject_cast<QStandardItemModel*>(mode->model());
+    QVERIFY(model->item(0)->isEnabled());
+    QVERIFY(!model->item(2)->isEnabled());
+    QCOMPARE(view_->scene().mode(), VolumeScene::Mode::Labels);
+    view_->setDataset(labels_);
+    view_->renderSettings().set(RenderSettings{});
+    QVERIFY(meanDiff(grab(), reference_) < 0.1);
   }
 
   void baselineImage() {
@@ -477,11 +620,6 @@ class TestView3D : public QObject {
   void cleanupTestCase() { view_.reset(); }
 };
 
-int main(int argc, char** argv) {
-  VtkBridgeWidget::installDefaultSurfaceFormat();
-  QApplication app(argc, argv);
-  TestView3D t;
-  return QTest::qExec(&t, argc, argv);
-}
+FIVRS_GUI_TEST_MAIN(TestView3D)
 
 #include "test_view3d.moc"

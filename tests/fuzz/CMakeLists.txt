@@ -1,0 +1,33 @@
+# libFuzzer targets for the import parsers, only where the compiler provides libFuzzer (clang:
+# `cmake --preset fuzz`, then scripts/fuzz.sh builds and runs them with corpora from shared/data).
+# The sources under test are compiled into each target with the fuzzer's coverage and
+# AddressSanitizer/UndefinedBehaviorSanitizer instrumentation; fivrs_core (data model) and the
+# system libraries (zlib, yaml-cpp, Qt) are linked uninstrumented.
+#   build-fuzz/tests/fuzz_segnrrd_metadata -max_len=16384 -rss_limit_mb=2048 CORPUS_DIR
+#   build-fuzz/tests/fuzz_adf_yaml -max_len=16384 -rss_limit_mb=2048 CORPUS_DIR
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES Clang)
+  return()
+endif()
+
+set(fivrs_fuzz_flags -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer)
+function(fivrs_add_fuzzer name)
+  cmake_parse_arguments(F "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${F_SOURCES})
+  target_compile_options(${name} PRIVATE ${fivrs_fuzz_flags})
+  target_link_options(${name} PRIVATE ${fivrs_fuzz_flags})
+  target_link_libraries(${name} PRIVATE ${F_LIBS})
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+endfunction()
+
+find_package(ZLIB REQUIRED)
+find_package(BZip2 REQUIRED)
+file(GLOB fivrs_fuzz_nrrd_sources CONFIGURE_DEPENDS ${FIVRS_SOURCE_DIR}/io/nrrd/*.cpp)
+fivrs_add_fuzzer(fuzz_segnrrd_metadata
+  SOURCES fuzz_segnrrd_metadata.cpp ${fivrs_fuzz_nrrd_sources} ${FIVRS_SOURCE_DIR}/io/MemoryGuard.cpp
+  LIBS fivrs_core ZLIB::ZLIB BZip2::BZip2)
+
+find_package(yaml-cpp REQUIRED)
+fivrs_add_fuzzer(fuzz_adf_yaml
+  SOURCES fuzz_adf_yaml.cpp ${FIVRS_SOURCE_DIR}/io/adf/AdfStorage.cpp ${FIVRS_SOURCE_DIR}/io/adf/ColorTable.cpp
+          ${FIVRS_SOURCE_DIR}/io/MemoryGuard.cpp
+  LIBS fivrs_core yaml-cpp nlohmann_json::nlohmann_json)
