@@ -1,6 +1,7 @@
 #!/bin/bash
 # Installs what is needed, builds, and runs the whole test suite (ctest), then the same suite
-# under AddressSanitizer + UndefinedBehaviorSanitizer. .ci/run runs exactly this.
+# under AddressSanitizer + UndefinedBehaviorSanitizer, then the import parsers' libFuzzer targets
+# for a bounded time (FIVRS_FUZZ_SECONDS per target). .ci/run runs exactly this.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
@@ -12,4 +13,7 @@ if [ "${FIVRS_SKIP_ASAN:-0}" != 1 ]; then
   cmake --preset asan
   cmake --build --preset asan -j "$jobs"
   ctest --preset asan -j "$jobs"
+fi
+if [ "${FIVRS_SKIP_FUZZ:-0}" != 1 ]; then
+  FIVRS_FUZZ_SECONDS="${FIVRS_FUZZ_SECONDS:-30}" bash scripts/fuzz.sh
 fi
