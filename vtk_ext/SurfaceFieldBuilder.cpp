@@ -48,6 +48,8 @@ std::array<bool, 256> SurfaceFieldBuilder::segmentLabels(const Dataset& dataset)
 bool SurfaceFieldBuilder::hasIntensityImage(const Dataset& dataset) {
   if (!dataset.image || dataset.image->voxelCount() == 0 || dataset.modality == "SEG") return false;
   if (dataset.segmentation && dataset.segmentation->layerCount() > 0) {
+    // Label files (seg.nrrd, ADF) hand the same Volume to image and layer 0: no byte compare.
+    if (dataset.segmentation->layerPtr(0) == dataset.image) return false;
     const Volume& labels = dataset.segmentation->layer(0);
     if (dataset.image->scalarType() == ScalarType::UInt8 && labels.bytes() == dataset.image->bytes())
       return false;  // the label map doubles as the image (ADF / PNG stacks)
