@@ -161,7 +161,20 @@ LoadResult readDicom(const std::string& path, const LoadOptions& options) {
   LoadResult r;
   r.path = path;
   r.format = "dicom";
-  Analysis a = analyse(path, nullptr, {}, true);
+  // The caller's progress callback gets the header pass as the first half and the pixel
+  // decoding, volume by volume, as the second; returning false from it cancels.
+  std::atomic<bool> cancelled{false};
+  auto report = [&](double fraction, const std::string& stage) {
+    if (options.progress && !options.progress(fraction, stage)) cancelled = true;
+    return !cancelled;
+  };
+  Analysis a = analyse(path, &cancelled, [&](int done, int total) {
+    report(total > 0 ? 0.5 * done / total : 0.0, "Reading DICOM headers (" + std::to_string(done) + "/" + std::to_string(total) + ")");
+  }, true);
+  if (cancelled) {
+    r.error = "cancelled";
+    return r;
+  }
   r.rejected = a.rejected;
   if (!a.error.empty()) {
     r.error = a.error;
@@ -182,7 +195,13 @@ LoadResult readDicom(const std::string& path, const LoadOptions& options) {
                "; pass one of these UIDs to --series");
     return r;
   }
-  for (const Planned* p : chosen) {
+  for (std::size_t n = 0; n < chosen.size(); ++n) {
+    const Planned* p = chosen[n];
+    if (!report(0.5 + 0.5 * double(n) / double(chosen.size()), "Decoding " + p->id)) {
+      r.datasets.clear();
+      r.error = "cancelled";
+      return r;
+    }
     const DicomFile& f = firstFile(a, *p);
     std::vector<Warning> warnings = p->group->warnings;
     warnings.insert(warnings.end(), p->plan.warnings.begin(), p->plan.warnings.end());

@@ -5,6 +5,7 @@
 
 #include <QtTest>
 
+#include <algorithm>
 #include <cmath>
 
 #include <dcmtk/config/osconfig.h>
@@ -135,6 +136,23 @@ void TestDicom::mrSeriesFolder() {
     QVERIFY(test::readAllSamples(kMr + name, &expected));
     QVERIFY2(sliceValues(d, k) == expected, name);
   }
+}
+
+void TestDicom::progressIsReportedAndCancels() {
+  const std::string folder = std::string(FIVRS_SHARED_DATA_DIR) + "/dicom-mr-series";
+  std::vector<double> seen;
+  LoadOptions o;
+  o.progress = [&](double f, const std::string&) { seen.push_back(f); return true; };
+  QVERIFY(readDicom(folder, o).ok());
+  QVERIFY(seen.size() >= 20);  // one per header at least
+  QVERIFY(std::is_sorted(seen.begin(), seen.end()));
+  QVERIFY(seen.back() <= 1.0);
+  int calls = 0;
+  o.progress = [&](double, const std::string&) { return ++calls < 5; };  // cancel on the 5th
+  const LoadResult r = readDicom(folder, o);
+  QVERIFY(!r.ok());
+  QCOMPARE(r.error, std::string("cancelled"));
+  QVERIFY(r.datasets.empty());
 }
 
 void TestDicom::mrSeriesSingleFile() {

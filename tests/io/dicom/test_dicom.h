@@ -17,6 +17,7 @@ class TestDicom : public QObject {
   // Real data
   void mrSeriesFolder();
   void mrSeriesSingleFile();
+  void progressIsReportedAndCancels();
   void explicitBigEqualsSeriesSlice();
   void everyTransferSyntaxLoads_data();
   void everyTransferSyntaxLoads();
