@@ -58,15 +58,6 @@ int main(int argc, char** argv) {
   fivrs::MainWindow window;
   window.restoreLayoutSettings();
   const bool batch = cli.isSet(screenshot);
-  // Benchmarks time the process start to the first 3D frame through this line on stdout.
-  if (qEnvironmentVariableIsSet("FIVRS_REPORT_FIRST_FRAME")) {
-    auto* once = new QMetaObject::Connection;
-    *once = QObject::connect(window.view3D(), &fivrs::View3DWidget::frameRendered, &window, [once] {
-      std::cout << "fivrs: first 3D frame" << std::endl;
-      QObject::disconnect(*once);
-      delete once;
-    });
-  }
   window.show();
 
   QStringList paths = cli.positionalArguments();
@@ -76,6 +67,16 @@ int main(int argc, char** argv) {
     if (window.openPath(path, &error)) continue;
     if (batch) return fail(error);
     QMessageBox::warning(&window, QObject::tr("Open"), error);
+  }
+  // Benchmarks time the process start to the first 3D frame of the loaded data through this
+  // line on stdout (connected after loading: the empty view before it does not count).
+  if (qEnvironmentVariableIsSet("FIVRS_REPORT_FIRST_FRAME")) {
+    auto* once = new QMetaObject::Connection;
+    *once = QObject::connect(window.view3D(), &fivrs::View3DWidget::frameRendered, &window, [once] {
+      std::cout << "fivrs: first 3D frame" << std::endl;
+      QObject::disconnect(*once);
+      delete once;
+    });
   }
   if (batch) return takeScreenshotAndQuit(app, window, cli.value(screenshot));
   return app.exec();
