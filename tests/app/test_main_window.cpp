@@ -98,7 +98,6 @@ class TestMainWindow : public QObject {
   }
 
   void dockLayoutRoundTrips() {
-    QByteArray saved;
     {
       MainWindow w;
       w.show();
@@ -112,7 +111,6 @@ class TestMainWindow : public QObject {
       coronal->close();
       QApplication::processEvents();
       w.close();  // persists the layout
-      saved = w.saveState(2);
     }
     {
       MainWindow w;

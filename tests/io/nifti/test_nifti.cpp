@@ -49,28 +49,20 @@ class TestNifti : public QObject {
     LoadResult r = readNifti(junk);
     QVERIFY(!r.ok());
     QVERIFY2(r.error.find(junk) == 0, r.error.c_str());
-    // A valid header whose voxels are cut off.
+    // A valid file cut in half, plain (voxels missing) and compressed (the gzip stream ends early).
     auto d = test::makeBoxesDataset();
-    const std::string good = dir.filePath("good.nii").toStdString();
-    std::string error;
-    QVERIFY(writeNifti(*d->image, good, &error));
-    std::ifstream in(good, std::ios::binary);
-    std::string bytes((std::istreambuf_iterator<char>(in)), {});
-    const std::string cut = dir.filePath("cut.nii").toStdString();
-    std::ofstream(cut, std::ios::binary) << bytes.substr(0, bytes.size() / 2);
-    r = readNifti(cut);
-    QVERIFY(!r.ok());
-    QVERIFY2(r.error.find(cut) == 0 && r.error.find("truncated") != std::string::npos, r.error.c_str());
-    // The same, compressed: the gzip stream ends early.
-    const std::string goodGz = dir.filePath("good.nii.gz").toStdString();
-    QVERIFY(writeNifti(*d->image, goodGz, &error));
-    std::ifstream inGz(goodGz, std::ios::binary);
-    std::string gz((std::istreambuf_iterator<char>(inGz)), {});
-    const std::string cutGz = dir.filePath("cut.nii.gz").toStdString();
-    std::ofstream(cutGz, std::ios::binary) << gz.substr(0, gz.size() / 2);
-    r = readNifti(cutGz);
-    QVERIFY(!r.ok());
-    QVERIFY2(r.error.find(cutGz) == 0, r.error.c_str());
+    for (const char* ending : {".nii", ".nii.gz"}) {
+      const std::string good = dir.filePath(QString("good") + ending).toStdString();
+      std::string error;
+      QVERIFY(writeNifti(*d->image, good, &error));
+      std::ifstream in(good, std::ios::binary);
+      const std::string bytes((std::istreambuf_iterator<char>(in)), {});
+      const std::string cut = dir.filePath(QString("cut") + ending).toStdString();
+      std::ofstream(cut, std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+      r = readNifti(cut);
+      QVERIFY(!r.ok());
+      QVERIFY2(r.error.find(cut) == 0 && r.error.find("truncated") != std::string::npos, r.error.c_str());
+    }
   }
 };
 
