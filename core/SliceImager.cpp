@@ -128,11 +128,18 @@ SliceImage SliceImager::render(const Dataset& dataset, const SliceAxes& axes, in
   }
   img.argb.resize(static_cast<std::size_t>(img.width) * img.height);
   const SliceWalk walk(g, axes, slice);
-  dispatchScalars(*dataset.image, [&](const auto* voxels) {
-    windowIntensities(voxels, walk, img.width, img.height, display.windowLevel.get(), img.argb.data());
-  });
-
   const Segmentation* seg = dataset.segmentation.get();
+  // A label file (seg.nrrd, FIVRS stack) has no intensities: its image IS label layer 0, and
+  // label numbers shown as grey would only confuse. Draw the labels over black.
+  const bool imageIsLabels = seg && seg->layerCount() > 0 && seg->layerPtr(0) == dataset.image;
+  if (imageIsLabels) {
+    std::fill(img.argb.begin(), img.argb.end(), 0xff000000u);
+  } else {
+    dispatchScalars(*dataset.image, [&](const auto* voxels) {
+      windowIntensities(voxels, walk, img.width, img.height, display.windowLevel.get(), img.argb.data());
+    });
+  }
+
   const bool fill = display.overlayFill.get(), outline = display.overlayOutline.get();
   if (!seg || !seg->geometry().sameGrid(g) || (!fill && !outline)) return img;
   for (int l = 0; l < seg->layerCount(); ++l) {

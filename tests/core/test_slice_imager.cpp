@@ -123,6 +123,17 @@ class TestSliceImager : public QObject {
     QCOMPARE(img.pixel(12, 12 - 1 - 4), 0xffffffffu);
   }
 
+  void labelFilesDrawOverBlack() {
+    auto d = test::makeBoxesDataset();
+    d->image = d->segmentation->layerPtr(0);  // as seg.nrrd and FIVRS stacks load
+    SliceDisplaySettings display;
+    display.overlayOpacity.set(1.0);
+    const SliceAxes a = SliceAxes::forOrientation(SliceOrientation::Axial, d->geometry());
+    const SliceImage img = SliceImager::render(*d, a, 4, display);
+    QCOMPARE(img.pixel(0, 0), 0xff000000u);   // unlabelled: black, whatever the window
+    QCOMPARE(img.pixel(4, 4), 0xffff0000u);   // labels drawn as usual
+  }
+
   void outOfRangeSliceIsBlackNotACrash() {
     auto d = test::makeBoxesDataset();
     SliceDisplaySettings display;
