@@ -1,6 +1,6 @@
 # Readers, writers and data sources. No VTK, no widgets. Each format family is its own library.
-# Shared by the readers: memory checks before allocating.
-add_library(fivrs_io_common STATIC MemoryGuard.cpp)
+# Shared by the readers: memory checks before allocating, what a file ending means.
+add_library(fivrs_io_common STATIC MemoryGuard.cpp FileEnding.cpp)
 target_link_libraries(fivrs_io_common PUBLIC fivrs_core)
 
 add_subdirectory(nrrd)

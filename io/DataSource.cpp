@@ -3,24 +3,13 @@
 #include <filesystem>
 
 #include "DemoTemporalBone.h"
+#include "FileEnding.h"
 #include "adf/AdfStorage.h"
 #include "nifti/NiftiStorage.h"
 #include "nrrd/NrrdReader.h"
 #include "dicom/DicomReader.h"
 
 namespace fivrs {
-
-namespace {
-std::string lowerExtension(const std::string& path) {
-  std::string name = std::filesystem::path(path).filename().string();
-  for (auto& c : name) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  for (const char* ext : {".seg.nrrd", ".nii.gz", ".nrrd", ".nhdr", ".nii", ".yaml", ".yml", ".dcm"})
-    if (name.size() >= std::char_traits<char>::length(ext) &&
-        name.compare(name.size() - std::char_traits<char>::length(ext), std::string::npos, ext) == 0)
-      return ext;
-  return "";
-}
-}  // namespace
 
 LoadResult loadDataSource(const std::string& path, const LoadOptions& options) {
   LoadResult r;
@@ -41,7 +30,7 @@ LoadResult loadDataSource(const std::string& path, const LoadOptions& options) {
     r.error = "cannot open '" + path + "': no such file or folder; check the path";
     return r;
   }
-  const std::string ext = lowerExtension(path);
+  const std::string ext = knownFileEnding(path);
   if (ext == ".yaml" || ext == ".yml") return readAdf(path);
   if (ext == ".nii" || ext == ".nii.gz") return readNifti(path);
   if (ext == ".nrrd" || ext == ".nhdr" || ext == ".seg.nrrd") return readNrrd(path);
