@@ -1,6 +1,6 @@
 # The fronts: thin mains on the shared libraries.
-add_executable(fivrs-cli cli/main.cpp cli/RenderCommand.cpp)
-target_link_libraries(fivrs-cli PRIVATE fivrs_io)
+add_executable(fivrs-cli cli/main.cpp cli/RenderCommand.cpp cli/DrillCommand.cpp)
+target_link_libraries(fivrs-cli PRIVATE fivrs_io fivrs_sim nlohmann_json::nlohmann_json)
 target_link_libraries(fivrs-cli PRIVATE fivrs_vtk)
 
 # The main window is a library so tests drive it without starting the executable.

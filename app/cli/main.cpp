@@ -10,6 +10,7 @@
 #include "io/DataSource.h"
 #include "io/DatasetWriter.h"
 #include "io/InfoJson.h"
+#include "DrillCommand.h"
 #include "RenderCommand.h"
 
 namespace {
@@ -19,6 +20,8 @@ constexpr const char* kUsage =
     "  info PATH [--series UID] [--json]   describe the volumes and segments of PATH\n"
     "  convert IN OUT [--series UID]       write IN as OUT (.nrrd, .seg.nrrd, .nii.gz, .yaml)\n"
     "  render PATH --out FILE.png [...]    render like the 3D view (fivrs-cli render --help)\n"
+    "  drill PATH --scenario S.json --out DIR [--realtime] [--save-result F.seg.nrrd] [--json]\n"
+    "                                      run a scripted drilling session and record it\n"
     "PATH: a DICOM file or folder, .nrrd/.nhdr, .seg.nrrd, .nii/.nii.gz, an ADF .yaml,\n"
     "      or demo:temporal-bone[?spacing=MM]\n";
 
@@ -91,6 +94,7 @@ int main(int argc, char** argv) {
     if (command == "info") return runInfo(args);
     if (command == "convert") return runConvert(args);
     if (command == "render") return runRender(args);
+    if (command == "drill") return runDrill(args);
     return fail("unknown command '" + command + "'; see fivrs-cli --help");
   } catch (const std::bad_alloc&) {
     return fail("out of memory while running '" + command + "'; close other programs or use a smaller data set");

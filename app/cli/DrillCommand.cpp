@@ -1,0 +1,121 @@
+#include "DrillCommand.h"
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+
+#include "io/DataSource.h"
+#include "io/DatasetWriter.h"
+#include "sim/DrillSimulation.h"
+#include "sim/Scenario.h"
+#include "sim/ScenarioRunner.h"
+
+const char* const kDrillUsage =
+    "  drill PATH --scenario SCENARIO.json --out DIR [--realtime] [--save-result FILE.seg.nrrd]\n"
+    "        [--batch-seconds S] [--participant ID] [--json]\n"
+    "                                      run a scripted drilling session headless and record it\n";
+
+namespace {
+
+int fail(const std::string& message) {
+  std::cerr << "error: " << message << "\n";
+  return 2;
+}
+
+struct DrillOptions {
+  std::string path, scenario, out, saveResult, participant = "anonymous";
+  double batchSeconds = 30.0;
+  bool realtime = false, json = false;
+};
+
+bool parse(const std::vector<std::string>& args, DrillOptions* o, std::string* error) {
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&](std::string* into) {
+      if (i + 1 >= args.size()) { *error = a + " needs a value"; return false; }
+      *into = args[++i];
+      return true;
+    };
+    if (a == "--scenario") { if (!value(&o->scenario)) return false; }
+    else if (a == "--out") { if (!value(&o->out)) return false; }
+    else if (a == "--save-result") { if (!value(&o->saveResult)) return false; }
+    else if (a == "--participant") { if (!value(&o->participant)) return false; }
+    else if (a == "--batch-seconds") {
+      std::string v;
+      if (!value(&v)) return false;
+      try { o->batchSeconds = std::stod(v); } catch (const std::exception&) { o->batchSeconds = 0; }
+      if (!(o->batchSeconds >= 1)) { *error = "--batch-seconds must be a number of seconds >= 1"; return false; }
+    }
+    else if (a == "--realtime") o->realtime = true;
+    else if (a == "--json") o->json = true;
+    else if (!a.empty() && a[0] == '-') { *error = "unknown option '" + a + "' for drill; see fivrs-cli --help"; return false; }
+    else if (o->path.empty()) o->path = a;
+    else { *error = "drill takes one PATH (got '" + o->path + "' and '" + a + "')"; return false; }
+  }
+  if (o->path.empty()) { *error = "drill needs the anatomy PATH"; return false; }
+  if (o->scenario.empty()) { *error = "drill needs --scenario SCENARIO.json"; return false; }
+  if (o->out.empty()) { *error = "drill needs --out DIR (the recording folder)"; return false; }
+  return true;
+}
+
+}  // namespace
+
+int runDrill(const std::vector<std::string>& args) {
+  DrillOptions o;
+  std::string error;
+  if (!parse(args, &o, &error)) return fail(error);
+
+  const fivrs::sim::Scenario scenario = fivrs::sim::loadScenario(o.scenario);
+  const fivrs::LoadResult loaded = fivrs::loadDataSource(o.path);
+  if (!loaded.ok()) return fail(loaded.error.empty() ? "no volume could be loaded from '" + o.path + "'" : loaded.error);
+  const fivrs::Dataset& anatomy = *loaded.datasets.front();
+
+  std::error_code ec;
+  std::filesystem::create_directories(o.out, ec);
+  if (ec) return fail("cannot create the recording folder '" + o.out + "': " + ec.message());
+
+  std::unique_ptr<fivrs::sim::DrillSimulation> sim;
+  try {
+    sim = std::make_unique<fivrs::sim::DrillSimulation>(anatomy);
+  } catch (const std::invalid_argument& e) {
+    return fail("'" + o.path + "': " + e.what());
+  }
+  fivrs::sim::ScenarioRunOptions run;
+  run.pacing = o.realtime ? fivrs::sim::Pacing::RealTime : fivrs::sim::Pacing::AsFastAsPossible;
+  const fivrs::sim::ScenarioRunSummary summary = fivrs::sim::runScenario(*sim, scenario, run);
+  std::vector<std::string> files;
+
+  if (!o.saveResult.empty()) {
+    fivrs::Dataset drilled = anatomy;
+    drilled.segmentation = std::make_shared<fivrs::Segmentation>(sim->drilledSegmentation());
+    drilled.image = drilled.segmentation->layerPtr(0);
+    drilled.occupancy.reset();
+    if (!fivrs::writeDataset(drilled, o.saveResult, &error)) return fail(error);
+  }
+
+  nlohmann::ordered_json j;
+  nlohmann::ordered_json removed = nlohmann::ordered_json::object();
+  const auto& segments = sim->material().segments();
+  for (std::size_t s = 0; s < segments.size(); ++s) {
+    const auto& r = summary.removedBySegment[s];
+    if (r.voxels == 0 && r.volumeMm3 == 0) continue;
+    removed[segments[s].name] = {{"voxels", r.voxels}, {"volume_mm3", r.volumeMm3}};
+  }
+  j["removed"] = removed;
+  j["removed_volume_mm3"] = summary.removedVolumeMm3;
+  j["warnings"] = summary.warnings;
+  j["max_force_n"] = summary.maxForceN;
+  j["ticks"] = summary.ticks;
+  j["files"] = files;
+  if (o.json) {
+    std::cout << j.dump() << "\n";
+  } else {
+    std::cout << "ticks: " << summary.ticks << "\nremoved: " << summary.removedVolumeMm3 << " mm^3\n"
+              << "warnings: " << summary.warnings << "\nmax force: " << summary.maxForceN << " N\n";
+    for (const auto& [name, r] : removed.items())
+      std::cout << "  " << name << ": " << r["voxels"] << " voxels, " << r["volume_mm3"] << " mm^3\n";
+  }
+  return 0;
+}

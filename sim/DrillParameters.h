@@ -1,0 +1,35 @@
+#pragma once
+// Everything about the drill's feel that a user or study may tune. Defaults follow a desktop
+// haptic device of the Touch / Omni class and a high-speed otologic drill.
+namespace fivrs::sim {
+
+struct DrillParameters {
+  double rateHz = 1000.0;  // haptic rate; the loop is sized for 4 kHz headroom
+
+  // Contact: a spring from the device to the proxy plus damping of the device's motion in contact.
+  double stiffnessNPerMm = 0.8;   // Touch: 1.3 N/mm max, Omni: 0.9
+  double dampingNsPerMm = 0.002;
+  double maxForceN = 4.0;         // the device's maximum; the rendered force is clamped to it
+
+  // Removal: rate = nominal(burr) * speed * min(1, contact force / referenceForce) / hardness.
+  double referenceForceN = 1.0;
+
+  // Vibration while the drill runs (FIVRS eq. 2): F = F_collision + n * A sin(2 pi f t).
+  double vibrationAmplitudeN = 0.15;
+  double vibrationFrequencyHz = 180.0;
+
+  // Shaft: spheres along the drill axis behind the burr, felt but not cutting.
+  int shaftSpheres = 8;
+  double shaftRadiusMm = 0.5;
+  double shaftSpacingMm = 1.0;
+  double shaftStiffnessNPerMm = 1.5;
+
+  // Critical structures.
+  double criticalMarginMm = 1.0;       // warn when the burr surface comes this close
+  double warningHysteresisMm = 0.1;    // and stop warning beyond margin + hysteresis
+  bool virtualFixture = false;         // critical voxels cannot be removed
+
+  int maxUndoStrokes = 32;
+};
+
+}  // namespace fivrs::sim

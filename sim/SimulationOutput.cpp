@@ -1,0 +1,23 @@
+#include "SimulationOutput.h"
+
+namespace fivrs::sim {
+
+const char* simEventKindName(SimEventKind kind) {
+  switch (kind) {
+    case SimEventKind::DrillOn: return "drill_on";
+    case SimEventKind::DrillOff: return "drill_off";
+    case SimEventKind::BurrChange: return "burr_change";
+    case SimEventKind::WarningEnter: return "warning_enter";
+    case SimEventKind::WarningLeave: return "warning_leave";
+    case SimEventKind::CriticalViolation: return "critical_violation";
+    case SimEventKind::StrokeUndone: return "stroke_undone";
+    case SimEventKind::Reset: return "reset";
+    case SimEventKind::DeviceDisconnected: return "device_disconnected";
+    case SimEventKind::DeviceConnected: return "device_connected";
+    case SimEventKind::ClutchOn: return "clutch_on";
+    case SimEventKind::ClutchOff: return "clutch_off";
+  }
+  return "unknown";
+}
+
+}  // namespace fivrs::sim

@@ -1,0 +1,72 @@
+#include "SimulationPublisher.h"
+
+#include <thread>
+
+namespace fivrs::sim {
+
+void SimulationPublisher::subscribe(std::shared_ptr<SimulationChannel> channel) {
+  if (!channel) return;
+  anyOccupancy_ = anyOccupancy_ || channel->occupancy();
+  subscribers_.push_back({std::move(channel), {}, {}, {}, {}, {}});
+}
+
+template <typename T> bool SimulationPublisher::retry(SpscRing<T>* ring, std::deque<T>& held) {
+  while (!held.empty()) {
+    if (!ring->push(held.front())) return false;
+    held.pop_front();
+  }
+  return true;
+}
+
+template <typename T>
+void SimulationPublisher::put(Subscriber& s, SpscRing<T>* ring, std::deque<T>& held, const T& v) {
+  if (!ring) return;
+  if (held.empty() && ring->push(v)) return;
+  if (mode_ == Backpressure::Wait) {
+    while (!retry(ring, held)) std::this_thread::yield();
+    while (!ring->push(v)) std::this_thread::yield();
+    return;
+  }
+  held.push_back(v);
+  s.channel->setHeldBack(s.held());
+}
+
+void SimulationPublisher::publish(const OccupancyChange& v) {
+  for (Subscriber& s : subscribers_) put(s, s.channel->occupancy(), s.occupancy, v);
+}
+void SimulationPublisher::publish(const VoxelRemoval& v) {
+  for (Subscriber& s : subscribers_) put(s, s.channel->removals(), s.removals, v);
+}
+void SimulationPublisher::publish(const VoxelRestoration& v) {
+  for (Subscriber& s : subscribers_) put(s, s.channel->restorations(), s.restorations, v);
+}
+void SimulationPublisher::publish(const DrillState& v) {
+  for (Subscriber& s : subscribers_) put(s, s.channel->states(), s.states, v);
+}
+void SimulationPublisher::publish(const SimEvent& v) {
+  for (Subscriber& s : subscribers_) put(s, s.channel->events(), s.events, v);
+}
+
+void SimulationPublisher::flush() {
+  for (Subscriber& s : subscribers_) {
+    if (!s.held()) continue;
+    retry(s.channel->occupancy(), s.occupancy);
+    retry(s.channel->removals(), s.removals);
+    retry(s.channel->restorations(), s.restorations);
+    retry(s.channel->states(), s.states);
+    retry(s.channel->events(), s.events);
+    s.channel->setHeldBack(s.held());
+  }
+}
+
+void SimulationPublisher::drain() {
+  for (;;) {
+    flush();
+    bool any = false;
+    for (const Subscriber& s : subscribers_) any = any || s.held();
+    if (!any) return;
+    std::this_thread::yield();
+  }
+}
+
+}  // namespace fivrs::sim

@@ -1,0 +1,50 @@
+#pragma once
+// Fans the simulation's outputs out to every subscribed channel. A full ring never blocks the
+// haptic thread in real time: the value is held back (in order) and delivered on a later tick.
+// Headless runs faster than real time instead wait for the consumer, so nothing piles up.
+#include <deque>
+#include <memory>
+#include <vector>
+
+#include "SimulationChannel.h"
+
+namespace fivrs::sim {
+
+enum class Backpressure { HoldBack, Wait };
+
+class SimulationPublisher {
+ public:
+  void subscribe(std::shared_ptr<SimulationChannel> channel);
+  void setBackpressure(Backpressure mode) { mode_ = mode; }
+  bool hasOccupancySubscribers() const { return anyOccupancy_; }
+
+  void publish(const OccupancyChange& v);
+  void publish(const VoxelRemoval& v);
+  void publish(const VoxelRestoration& v);
+  void publish(const DrillState& v);
+  void publish(const SimEvent& v);
+  // Retries what was held back (called once per tick).
+  void flush();
+  // Waits until everything held back is in the rings (end of a run).
+  void drain();
+
+ private:
+  struct Subscriber {
+    std::shared_ptr<SimulationChannel> channel;
+    std::deque<OccupancyChange> occupancy;
+    std::deque<VoxelRemoval> removals;
+    std::deque<VoxelRestoration> restorations;
+    std::deque<DrillState> states;
+    std::deque<SimEvent> events;
+    std::size_t held() const {
+      return occupancy.size() + removals.size() + restorations.size() + states.size() + events.size();
+    }
+  };
+  template <typename T> void put(Subscriber& s, SpscRing<T>* ring, std::deque<T>& held, const T& v);
+  template <typename T> static bool retry(SpscRing<T>* ring, std::deque<T>& held);
+  std::vector<Subscriber> subscribers_;
+  Backpressure mode_ = Backpressure::HoldBack;
+  bool anyOccupancy_ = false;
+};
+
+}  // namespace fivrs::sim
