@@ -3,13 +3,17 @@ add_executable(fivrs-cli cli/main.cpp cli/RenderCommand.cpp cli/DrillCommand.cpp
 target_link_libraries(fivrs-cli PRIVATE fivrs_io fivrs_sim nlohmann_json::nlohmann_json)
 target_link_libraries(fivrs-cli PRIVATE fivrs_vtk)
 
+# The drill sound plays through Qt Multimedia (PulseAudio on Linux); no device is fine at run time.
+find_package(Qt6 6.4 REQUIRED COMPONENTS Multimedia)
+
 # The main window is a library so tests drive it without starting the executable.
 add_library(fivrs_app STATIC
   MainWindow.cpp MainWindow.h
   AboutDialog.cpp AboutDialog.h
   BackgroundLoader.cpp BackgroundLoader.h
-  DicomBrowserDock.cpp DicomBrowserDock.h)
-target_link_libraries(fivrs_app PUBLIC fivrs_io fivrs_widgets)
+  DicomBrowserDock.cpp DicomBrowserDock.h
+  DrillSoundPlayer.cpp DrillSoundPlayer.h)
+target_link_libraries(fivrs_app PUBLIC fivrs_io fivrs_widgets fivrs_sim Qt6::Multimedia)
 target_compile_definitions(fivrs_app PRIVATE
   FIVRS_VERSION="${PROJECT_VERSION}"
   FIVRS_ITK_VERSION="${ITK_VERSION}"

@@ -15,15 +15,21 @@ struct Figure {
   QString note;
 };
 
+// What a figure needs from the machine: headless figures also run without an X display.
+enum class Needs { Display, Nothing };
+
 struct Benchmark {
   QString name;
   std::function<Figure()> run;
+  Needs needs = Needs::Display;
 };
 
 // Registered by each bench_*.cpp; main() runs those matching --filter.
 std::vector<Benchmark>& registry();
 struct Register {
-  Register(const QString& name, std::function<Figure()> run) { registry().push_back({name, std::move(run)}); }
+  Register(const QString& name, std::function<Figure()> run, Needs needs = Needs::Display) {
+    registry().push_back({name, std::move(run), needs});
+  }
 };
 
 double median(std::vector<double> v);

@@ -319,9 +319,9 @@ Figure importPeakMemoryRatio() {
   return f;
 }
 
-const Register regDicom("dicom_load_ratio_vs_dcm2niix", dicomLoadRatio);
-const Register regSeg("segnrrd_load_ratio_vs_zlib", segNrrdLoadRatio);
-const Register regMem("import_peak_memory_ratio", importPeakMemoryRatio);
+const Register regDicom("dicom_load_ratio_vs_dcm2niix", dicomLoadRatio, Needs::Nothing);
+const Register regSeg("segnrrd_load_ratio_vs_zlib", segNrrdLoadRatio, Needs::Nothing);
+const Register regMem("import_peak_memory_ratio", importPeakMemoryRatio, Needs::Nothing);
 
 }  // namespace
 }  // namespace fivrs::bench

@@ -38,6 +38,9 @@ double percentile(std::vector<double> v, double p) {
 int main(int argc, char** argv) {
   // Before QApplication: the child measures the memory of a load and must not start a GUI.
   if (argc == 3 && std::string(argv[1]) == "--measure-load") return fivrs::bench::measureLoadPeak(argv[2]);
+  // Without an X display the headless figures (drilling, import) still run; the others say why not.
+  const bool haveDisplay = !qEnvironmentVariableIsEmpty("DISPLAY") || !qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM");
+  if (!haveDisplay) qputenv("QT_QPA_PLATFORM", "offscreen");
   fivrs::VtkBridgeWidget::installDefaultSurfaceFormat();
   QApplication app(argc, argv);
   QString filter;
@@ -64,7 +67,10 @@ int main(int argc, char** argv) {
   QJsonObject out;
   for (const auto& b : fivrs::bench::registry()) {
     if (!filter.isEmpty() && !re.match(b.name).hasMatch()) continue;
-    const fivrs::bench::Figure f = b.run();
+    const fivrs::bench::Figure f =
+        haveDisplay || b.needs == fivrs::bench::Needs::Nothing
+            ? b.run()
+            : fivrs::bench::Figure{std::nullopt, "", "", "not measured: needs an X display (run under xvfb-run)"};
     QJsonObject o{{"unit", f.unit}, {"better", f.better}, {"note", f.note}};
     o["value"] = f.value ? QJsonValue(*f.value) : QJsonValue();
     out[b.name] = o;

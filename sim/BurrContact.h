@@ -37,10 +37,21 @@ class BurrContact {
   void setBurr(const Burr& burr);
   const Burr& burr() const { return burr_; }
   // Critical voxels cannot be cut (virtual fixture); they stop the burr like any material.
-  void setProtectCritical(bool on) { protectCritical_ = on; }
+  void setProtectCritical(bool on) {
+    protectCritical_ = on;
+    invalidate();
+  }
 
   const Vec3& proxy() const { return proxy_; }
-  void placeProxy(const Vec3& grid) { proxy_ = grid; }
+  void placeProxy(const Vec3& grid) {
+    proxy_ = grid;
+    invalidate();
+  }
+  // Occupancy was changed by someone else (undo, reset): forget what was gathered.
+  void invalidate() {
+    front_.valid = false;
+    hint_.valid = false;
+  }
 
   // Cuts material in the way of the proxy's next step towards `goal`, nearest voxels first,
   // spending up to `budgetMm3` of bone-equivalent volume (a voxel of hardness h costs h times its
@@ -51,9 +62,10 @@ class BurrContact {
   // Moves the proxy towards `goal` as far as material allows, sliding along surfaces.
   MoveResult moveToward(const Vec3& goal);
 
-  // Whether the burr at `centre` would intrude into material beyond the tolerance; the normal
-  // (unnormalised sum) points out of the material.
-  bool blockedAt(const Vec3& centre, Vec3* normal) const;
+  // Whether the burr at `centre`, arriving from direction `ahead` (unit; null: from anywhere),
+  // would intrude into material beyond the tolerance. The normal (an unnormalised sum, when
+  // asked for) points out of the material.
+  bool blockedAt(const Vec3& centre, const Vec3* ahead, Vec3* normal) const;
 
   // Largest step the proxy takes at once (half the smallest voxel edge).
   double stepMm() const { return step_; }
@@ -62,10 +74,39 @@ class BurrContact {
   struct Candidate {
     std::size_t voxel;
     float distance;
-    int16_t excess;
+    float x, y, z;   // voxel centre minus the cut centre, mm
+    int16_t excess;  // what is still to cut, 1/255 voxel
   };
-  template <typename Visit> void visitShell(const Vec3& centre, Visit&& visit) const;
-  int allowedAt(float distance) const;
+  // The material in the way of the next step, sorted nearest first, kept while the burr pushes
+  // at the same spot: cutting it takes many ticks, and re-gathering it every tick would be most
+  // of a tick's cost. Only this class changes occupancy between ticks (undo and reset call
+  // invalidate()), so the remaining excesses stay exact.
+  struct CutFront {
+    bool valid = false;
+    Vec3 centre{0, 0, 0};
+    std::size_t next = 0;      // first candidate not yet cut away
+    std::size_t sorted = 0;    // candidates [0, sorted) are in order
+    std::size_t blocking = 0;  // candidates still above the block tolerance
+    int protectedExcess = 0;   // largest excess of critical voxels the fixture keeps
+    Vec3 protectedNormal{0, 0, 0};
+  };
+  // What the last cut learned about the step it could not yet take: moveToward() need not look again.
+  struct BlockHint {
+    bool valid = false;
+    Vec3 centre{0, 0, 0};
+    Vec3 normal{0, 0, 0};
+  };
+  void gatherFront(const Vec3& centre, const Vec3& dir, double budget);
+  // Calls visit(voxel, x, y, z, occupancy) for the material voxels of the shell around `centre`
+  // (x, y, z: voxel centre minus `centre`, mm) that can lie ahead of `ahead`; stops when visit
+  // returns true.
+  template <typename Visit> void visitShell(const Vec3& centre, const Vec3* ahead, Visit&& visit) const;
+  void sortNearest(std::size_t begin, std::size_t count);
+  int allowedAt(float d) const {
+    float t = (d - float(radius_)) * rampInv_ + 0.5f;
+    t = t < 0.f ? 0.f : (t > 1.f ? 1.f : t);
+    return int(t * 255.f + 0.5f);
+  }
 
   MaterialGrid& grid_;
   Burr burr_;
@@ -76,8 +117,12 @@ class BurrContact {
   SphereShell shell_;
   bool protectCritical_ = false;
   std::vector<uint8_t> criticalCode_;  // per segment code: 1 when critical
+  double minHardness_ = 1.0;
   Vec3 proxy_{0, 0, 0};
-  std::vector<Candidate> scratch_;  // reused every tick (no allocation once warm)
+  std::vector<Candidate> scratch_;  // the cut front's candidates (no allocation once warm)
+  CutFront front_;
+  BlockHint hint_;
+  double reuseMm_ = 0.01;           // a cut centre this close to the front's reuses it
   double budgetCarry_ = 0.0;        // less than one removable unit left from the last tick
 };
 

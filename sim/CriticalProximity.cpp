@@ -17,19 +17,32 @@ CriticalProximity::CriticalProximity(const MaterialGrid& grid) : grid_(grid) {
   auto brickOf = [&](int i, int j, int k) {
     return (std::size_t(k / B) * brickDims_[1] + j / B) * brickDims_[0] + i / B;
   };
+  // Only a structure's surface voxels: from outside it, the nearest voxel of a structure is
+  // always on its surface, and a nerve has three times fewer of those than voxels.
+  auto listed = [&](int i, int j, int k) {
+    const std::size_t v = grid.geometry().linearIndex(i, j, k);
+    if (!critical[codes[v]]) return false;
+    const uint8_t code = codes[v];
+    const int step[3] = {1, d[0], d[0] * d[1]};
+    const int at[3] = {i, j, k};
+    for (int a = 0; a < 3; ++a) {
+      if (at[a] == 0 || at[a] == d[a] - 1) return true;
+      if (codes[v - step[a]] != code || codes[v + step[a]] != code) return true;
+    }
+    return false;
+  };
   brickStart_.assign(bricks + 1, 0);
   for (int k = 0; k < d[2]; ++k)
     for (int j = 0; j < d[1]; ++j)
       for (int i = 0; i < d[0]; ++i)
-        if (critical[codes[grid.geometry().linearIndex(i, j, k)]]) ++brickStart_[brickOf(i, j, k) + 1];
+        if (listed(i, j, k)) ++brickStart_[brickOf(i, j, k) + 1];
   for (std::size_t b = 0; b < bricks; ++b) brickStart_[b + 1] += brickStart_[b];
   voxels_.resize(brickStart_[bricks]);
   std::vector<uint32_t> fill(brickStart_.begin(), brickStart_.end() - 1);
   for (int k = 0; k < d[2]; ++k)
     for (int j = 0; j < d[1]; ++j)
       for (int i = 0; i < d[0]; ++i) {
-        const std::size_t v = grid.geometry().linearIndex(i, j, k);
-        if (critical[codes[v]]) voxels_[fill[brickOf(i, j, k)]++] = uint32_t(v);
+        if (listed(i, j, k)) voxels_[fill[brickOf(i, j, k)]++] = uint32_t(grid.geometry().linearIndex(i, j, k));
       }
 }
 

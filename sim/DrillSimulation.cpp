@@ -40,7 +40,7 @@ void DrillSimulation::setBurr(const Burr& burr) {
   if (burr == contact_.burr()) return;
   contact_.setBurr(burr);
   state_.burrSpec = burr;
-  if (started_) emit(SimEventKind::BurrChange);
+  if (started_) publishEvent(SimEventKind::BurrChange);
 }
 
 void DrillSimulation::setParameters(const DrillParameters& params) {
@@ -49,7 +49,7 @@ void DrillSimulation::setParameters(const DrillParameters& params) {
   contact_.setProtectCritical(params.virtualFixture);
 }
 
-void DrillSimulation::emit(SimEventKind kind, int segment, double value) {
+void DrillSimulation::publishEvent(SimEventKind kind, int segment, double value) {
   SimEvent e;
   e.time = state_.time;
   e.kind = kind;
@@ -72,7 +72,7 @@ void DrillSimulation::occupancyChanged(std::size_t voxel, uint8_t before, uint8_
     ++removed_[seg].voxels;
     if (m.critical && !violatedThisStroke_[seg]) {
       violatedThisStroke_[seg] = 1;
-      emit(SimEventKind::CriticalViolation, seg);
+      publishEvent(SimEventKind::CriticalViolation, seg);
     }
   }
 }
@@ -80,13 +80,13 @@ void DrillSimulation::occupancyChanged(std::size_t voxel, uint8_t before, uint8_
 void DrillSimulation::updateDrillSwitch(const DrillInput& input) {
   if (input.commandDeviceConnected != deviceConnected_) {
     deviceConnected_ = input.commandDeviceConnected;
-    emit(deviceConnected_ ? SimEventKind::DeviceConnected : SimEventKind::DeviceDisconnected);
+    publishEvent(deviceConnected_ ? SimEventKind::DeviceConnected : SimEventKind::DeviceDisconnected);
   }
   // Safety: a drill whose command device went away stops in this very tick.
   const bool on = input.drillOn && deviceConnected_;
   if (on != state_.drillOn) {
     state_.drillOn = on;
-    emit(on ? SimEventKind::DrillOn : SimEventKind::DrillOff);
+    publishEvent(on ? SimEventKind::DrillOn : SimEventKind::DrillOff);
     if (on) {
       strokes_.beginStroke();
       std::fill(violatedThisStroke_.begin(), violatedThisStroke_.end(), 0);
@@ -96,7 +96,7 @@ void DrillSimulation::updateDrillSwitch(const DrillInput& input) {
   }
   if (input.clutch != clutch_) {
     clutch_ = input.clutch;
-    emit(clutch_ ? SimEventKind::ClutchOn : SimEventKind::ClutchOff);
+    publishEvent(clutch_ ? SimEventKind::ClutchOn : SimEventKind::ClutchOff);
   }
   state_.speed = on ? std::clamp(input.speed, 0.0, 1.0) : 0.0;
 }
@@ -106,7 +106,7 @@ const DrillState& DrillSimulation::step(const DrillInput& input) {
   state_.tick = tick_;
   state_.time = double(tick_) * dt;
   publisher_.flush();
-  if (!started_) emit(SimEventKind::BurrChange);  // the burr the session starts with
+  if (!started_) publishEvent(SimEventKind::BurrChange);  // the burr the session starts with
   updateDrillSwitch(input);
 
   const Vec3 goal = grid_.lpsToGrid(input.goal.position);
@@ -178,16 +178,17 @@ void DrillSimulation::updateWarnings() {
     if (!warningActive_[s] && d <= params_.criticalMarginMm) {
       warningActive_[s] = 1;
       ++warnings_;
-      emit(SimEventKind::WarningEnter, int(s), d);
+      publishEvent(SimEventKind::WarningEnter, int(s), d);
     } else if (warningActive_[s] && d > params_.criticalMarginMm + params_.warningHysteresisMm) {
       warningActive_[s] = 0;
-      emit(SimEventKind::WarningLeave, int(s), std::isfinite(d) ? d : -1.0);
+      publishEvent(SimEventKind::WarningLeave, int(s), std::isfinite(d) ? d : -1.0);
     }
   }
 }
 
 std::size_t DrillSimulation::restore(const std::vector<StrokeHistory::Entry>& entries) {
   std::size_t changed = 0;
+  contact_.invalidate();
   uint8_t* occ = grid_.occupancy();
   for (auto it = entries.rbegin(); it != entries.rend(); ++it) {
     const std::size_t v = it->first;
@@ -213,7 +214,7 @@ std::size_t DrillSimulation::undoLastStroke() {
   const bool wasOn = state_.drillOn;
   const std::size_t n = restore(strokes_.popStroke());
   if (wasOn) strokes_.beginStroke();  // the drill keeps running: what follows is a new stroke
-  if (n) emit(SimEventKind::StrokeUndone, -1, double(n));
+  if (n) publishEvent(SimEventKind::StrokeUndone, -1, double(n));
   return n;
 }
 
@@ -226,7 +227,7 @@ std::size_t DrillSimulation::reset() {
   strokes_.clear();
   if (state_.drillOn) strokes_.beginStroke();
   const std::size_t n = restore(all);
-  emit(SimEventKind::Reset, -1, double(n));
+  publishEvent(SimEventKind::Reset, -1, double(n));
   return n;
 }
 

@@ -63,7 +63,7 @@ class DrillSimulation : private MaterialChangeSink {
 
  private:
   void occupancyChanged(std::size_t voxel, uint8_t before, uint8_t after) override;
-  void emit(SimEventKind kind, int segment = -1, double value = 0.0);
+  void publishEvent(SimEventKind kind, int segment = -1, double value = 0.0);
   void updateDrillSwitch(const DrillInput& input);
   void updateWarnings();
   std::size_t restore(const std::vector<StrokeHistory::Entry>& entries);
