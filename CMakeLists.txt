@@ -38,6 +38,7 @@ get_filename_component(FIVRS_SHARED_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../sha
 add_subdirectory(core)
 add_subdirectory(io)
 add_subdirectory(sim)
+add_subdirectory(devices)
 add_subdirectory(vtk_ext)
 add_subdirectory(widgets)
 add_subdirectory(app)

@@ -12,8 +12,11 @@ add_library(fivrs_app STATIC
   AboutDialog.cpp AboutDialog.h
   BackgroundLoader.cpp BackgroundLoader.h
   DicomBrowserDock.cpp DicomBrowserDock.h
-  DrillSoundPlayer.cpp DrillSoundPlayer.h)
-target_link_libraries(fivrs_app PUBLIC fivrs_io fivrs_widgets fivrs_sim Qt6::Multimedia)
+  DrillSoundPlayer.cpp DrillSoundPlayer.h
+  DrillSession.cpp DrillSession.h
+  DrillDock.cpp DrillDock.h
+  MainWindowDrilling.cpp)
+target_link_libraries(fivrs_app PUBLIC fivrs_io fivrs_widgets fivrs_sim fivrs_devices Qt6::Multimedia)
 target_compile_definitions(fivrs_app PRIVATE
   FIVRS_VERSION="${PROJECT_VERSION}"
   FIVRS_ITK_VERSION="${ITK_VERSION}"

@@ -15,6 +15,7 @@
 #include "AboutDialog.h"
 #include "BackgroundLoader.h"
 #include "DicomBrowserDock.h"
+#include "devices/KeyboardMouseDevice.h"
 #include "core/Document.h"
 #include "core/SegmentationResampler.h"
 #include "io/DataSource.h"
@@ -30,7 +31,7 @@ namespace fivrs {
 
 namespace {
 constexpr int kMaxRecent = 10;
-constexpr int kLayoutVersion = 2;  // bump when dock names change, so old layouts are ignored
+constexpr int kLayoutVersion = 3;  // bump when dock names change, so old layouts are ignored
 
 QDockWidget* makeDock(QMainWindow* window, const QString& title, const QString& name, QWidget* content) {
   auto* dock = new QDockWidget(title, window);
@@ -92,6 +93,9 @@ void MainWindow::buildDocks() {
   QDockWidget* dData = makeDock(this, tr("Data"), "dock-data", data_);
   QDockWidget* dDicom = makeDock(this, tr("DICOM browser"), "dock-dicom", dicom_);
   QDockWidget* dRender = makeDock(this, tr("Rendering"), "dock-rendering", new RenderingPanel(view3D_, this));
+  const auto [drillPanel, devicesPanel] = buildDrilling();
+  QDockWidget* dDrill = makeDock(this, tr("Drill"), "dock-drill", drillPanel);
+  QDockWidget* dDevices = makeDock(this, tr("Devices"), "dock-devices", devicesPanel);
 
   // Slicer's "four-up": 3D top left, axial top right, coronal bottom left, sagittal bottom
   // right; panels on the left.
@@ -102,6 +106,11 @@ void MainWindow::buildDocks() {
   dData->raise();
   addDockWidget(Qt::LeftDockWidgetArea, dRender);
   tabifyDockWidget(dSeg, dRender);
+  addDockWidget(Qt::LeftDockWidgetArea, dDrill);
+  tabifyDockWidget(dSeg, dDrill);
+  addDockWidget(Qt::LeftDockWidgetArea, dDevices);
+  tabifyDockWidget(dData, dDevices);
+  dData->raise();
   dSeg->raise();
   addDockWidget(Qt::RightDockWidgetArea, d3);
   splitDockWidget(d3, dAx, Qt::Horizontal);
@@ -362,7 +371,9 @@ void MainWindow::showShortcuts() {
       "<b>Segments panel</b><br>"
       "Tick 2D / 3D to show or hide; double-click a colour, name or opacity to edit it<br><br>"
       "<b>Window</b><br>"
-      "Ctrl+O open, Ctrl+Shift+S screenshot, Ctrl+Q quit; View menu: bring back closed docks, reset layout"));
+      "Ctrl+O open, Ctrl+Shift+S screenshot, Ctrl+Q quit; View menu: bring back closed docks, reset layout<br><br>"
+      "<b>Drilling</b> (Drill dock: Start session)<br>") +
+      devices::KeyboardMouseDevice::helpText().toHtmlEscaped().replace("\n", "<br>"));
 }
 
 }  // namespace fivrs

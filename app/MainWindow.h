@@ -19,7 +19,14 @@ class SegmentsPanel;
 class DataPanel;
 class BackgroundLoader;
 class DicomBrowserDock;
+class DrillSession;
+class DrillSoundPlayer;
 struct LoadResult;
+namespace devices {
+class DeviceMonitor;
+class DevicesModel;
+class KeyboardMouseDevice;
+}
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -32,6 +39,7 @@ class MainWindow : public QMainWindow {
   SliceView* sliceView(SliceOrientation o) const { return slices_[static_cast<int>(o)]; }
   SegmentsPanel* segmentsPanel() const { return segments_; }
   DicomBrowserDock* dicomBrowser() const { return dicom_; }
+  DrillSession* drillSession() const { return drillSession_; }
   QDockWidget* dock(const QString& objectName) const;
   QList<QDockWidget*> docks() const;
 
@@ -57,6 +65,12 @@ class MainWindow : public QMainWindow {
 
  private:
   void buildDocks();
+  // The drilling session, its sound, the keyboard as a device and the Drill dock's content
+  // (MainWindowDrilling.cpp).
+  // Returns the Drill dock's and the Devices dock's content.
+  std::pair<QWidget*, QWidget*> buildDrilling();
+  void showDrillState();
+  void saveDrilledWithDialog();
   void applyDefaultDockSizes();
   void buildMenus();
   void wireViews();
@@ -76,6 +90,11 @@ class MainWindow : public QMainWindow {
   SegmentsPanel* segments_ = nullptr;
   DataPanel* data_ = nullptr;
   DicomBrowserDock* dicom_ = nullptr;
+  DrillSession* drillSession_ = nullptr;
+  DrillSoundPlayer* sound_ = nullptr;
+  devices::KeyboardMouseDevice* keyboard_ = nullptr;
+  devices::DevicesModel* devicesModel_ = nullptr;
+  devices::DeviceMonitor* deviceMonitor_ = nullptr;
   BackgroundLoader* loader_ = nullptr;
   QElapsedTimer loadTimer_;
   QMenu* recentMenu_ = nullptr;

@@ -156,15 +156,22 @@ SliceImage SliceImager::render(const Dataset& dataset, const SliceAxes& axes, in
     }
     if (!any) continue;
     const uint8_t* labels = seg->layer(l).data<uint8_t>();
+    // Drilled voxels (less than half their material left) show as background.
+    const uint8_t* occ = dataset.occupancy && dataset.occupancy->geometry().dims == g.dims
+                             ? dataset.occupancy->data<uint8_t>() : nullptr;
+    auto labelAt = [&](int x, int y) {
+      const std::ptrdiff_t n = walk.at(x, y);
+      return occ && occ[n] < 128 ? uint8_t(0) : labels[n];
+    };
     for (int y = 0; y < img.height; ++y) {
       for (int x = 0; x < img.width; ++x) {
-        const uint8_t v = labels[walk.at(x, y)];
+        const uint8_t v = labelAt(x, y);
         const OverlayColor& c = lut[v];
         if (!c.visible) continue;
         // Outline: a labelled pixel with a 4-neighbour of another label (or the slice edge).
         const bool edge = x == 0 || y == 0 || x == img.width - 1 || y == img.height - 1 ||
-                          labels[walk.at(x - 1, y)] != v || labels[walk.at(x + 1, y)] != v ||
-                          labels[walk.at(x, y - 1)] != v || labels[walk.at(x, y + 1)] != v;
+                          labelAt(x - 1, y) != v || labelAt(x + 1, y) != v ||
+                          labelAt(x, y - 1) != v || labelAt(x, y + 1) != v;
         const double alpha = edge && c.outlineAlpha > 0 ? c.outlineAlpha : c.fillAlpha;
         if (alpha <= 0) continue;
         uint32_t& px = img.argb[static_cast<std::size_t>(y) * img.width + x];

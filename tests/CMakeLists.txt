@@ -21,6 +21,7 @@ endfunction()
 
 add_subdirectory(core)
 add_subdirectory(io)
+add_subdirectory(devices)
 add_subdirectory(sim)
 add_subdirectory(vtk_ext)
 add_subdirectory(widgets)

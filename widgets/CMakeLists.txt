@@ -7,6 +7,7 @@ add_library(fivrs_widgets STATIC
   DataPanel.cpp
   WindowLevelBar.cpp
   RenderingPanel.cpp
+  DevicesPanel.cpp DevicesPanel.h
   Bind.h)
-target_link_libraries(fivrs_widgets PUBLIC fivrs_core fivrs_vtk Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets)
+target_link_libraries(fivrs_widgets PUBLIC fivrs_core fivrs_vtk fivrs_devices Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets)
 vtk_module_autoinit(TARGETS fivrs_widgets MODULES ${VTK_LIBRARIES})

@@ -215,6 +215,11 @@ SliceView::SliceView(Document* document, SliceOrientation orientation, QWidget* 
   connect(document_, &Document::activeDatasetChanged, this, &SliceView::onDatasetChanged);
   connect(document_, &Document::segmentChanged, this, [this] { refresh(); });
   connect(document_, &Document::segmentationReplaced, this, [this] { refresh(); });
+  // Drilling: redraw when the carved box crosses the shown slice.
+  connect(document_, &Document::voxelsChanged, this, [this](const VoxelBox& box) {
+    const int slice = sliceIndex();
+    if (slice >= box.lo[axes_.normal] && slice <= box.hi[axes_.normal]) refresh();
+  });
   // Observers outlive nothing: they check the view still exists.
   QPointer<SliceView> self(this);
   document_->crosshair.observe([self](const Vec3&) {

@@ -1,5 +1,11 @@
 #include "View3DWidget.h"
 
+#include <vtkTextActor.h>
+#include <vtkTextProperty.h>
+
+#include "vtk_ext/DrillActor.h"
+#include "vtk_ext/IsoSurfaceShader.h"
+
 #include <QCryptographicHash>
 #include <QLayout>
 #include <QSettings>
@@ -88,7 +94,9 @@ View3DWidget::View3DWidget(QWidget* parent)
       renderer_(vtkSmartPointer<vtkRenderer>::New()),
       overlay_(vtkSmartPointer<vtkRenderer>::New()),
       crosshair_(makeCrosshair()),
-      marker_(vtkSmartPointer<vtkOrientationMarkerWidget>::New()) {
+      marker_(vtkSmartPointer<vtkOrientationMarkerWidget>::New()),
+      drill_(std::make_unique<DrillActor>()),
+      overlayTextActor_(vtkSmartPointer<vtkTextActor>::New()) {
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addWidget(bridge_);
@@ -105,6 +113,20 @@ View3DWidget::View3DWidget(QWidget* parent)
   overlay_->InteractiveOff();
   overlay_->SetActiveCamera(renderer_->GetActiveCamera());
   overlay_->AddActor(crosshair_);
+  // The drill is opaque geometry in the scene: the ray caster composites it by depth.
+  renderer_->AddActor(drill_->prop());
+  overlayTextActor_->SetInput("");
+  overlayTextActor_->SetVisibility(0);
+  overlayTextActor_->GetTextProperty()->SetFontSize(20);
+  overlayTextActor_->GetTextProperty()->SetBold(1);
+  overlayTextActor_->GetTextProperty()->SetColor(1.0, 0.25, 0.2);
+  overlayTextActor_->GetTextProperty()->SetBackgroundColor(0, 0, 0);
+  overlayTextActor_->GetTextProperty()->SetBackgroundOpacity(0.55);
+  overlayTextActor_->GetTextProperty()->SetJustificationToCentered();
+  overlayTextActor_->GetTextProperty()->SetVerticalJustificationToTop();
+  overlayTextActor_->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+  overlayTextActor_->GetPositionCoordinate()->SetValue(0.5, 0.97);
+  overlay_->AddViewProp(overlayTextActor_);
 
   vtkGenericOpenGLRenderWindow* window = bridge_->renderWindow();
   // 0: scene; 1: crosshair, and the orientation marker, which puts its own renderer in layer 1.
@@ -216,6 +238,39 @@ void View3DWidget::setCrosshair(const Vec3& lps) {
 
 void View3DWidget::setCrosshairVisible(bool visible) {
   crosshair_->SetVisibility(visible ? 1 : 0);
+  render();
+}
+
+void View3DWidget::setDrill(const Vec3& tip, const Vec3& axis, double burrDiameterMm, bool diamond, bool running,
+                            bool warning) {
+  drill_->setBurr(burrDiameterMm, diamond);
+  drill_->setPose(tip, axis);
+  drill_->setState(running, warning);
+  drill_->setVisible(true);
+  ToolShadow shadow;
+  shadow.enabled = true;
+  shadow.tip = tip;
+  shadow.axis = axis;
+  shadow.burrRadius = 0.5 * burrDiameterMm;
+  shadow.shaftRadius = 0.5;
+  scene_->setToolShadow(shadow);
+  render();
+}
+
+void View3DWidget::hideDrill() {
+  if (!drill_->visible()) return;
+  drill_->setVisible(false);
+  scene_->setToolShadow(ToolShadow{});
+  render();
+}
+
+bool View3DWidget::drillVisible() const { return drill_->visible(); }
+
+void View3DWidget::setOverlayText(const QString& text) {
+  if (text == overlayText_) return;
+  overlayText_ = text;
+  overlayTextActor_->SetInput(text.toUtf8().constData());
+  overlayTextActor_->SetVisibility(text.isEmpty() ? 0 : 1);
   render();
 }
 

@@ -18,9 +18,11 @@ class vtkAssembly;
 class vtkObject;
 class vtkOrientationMarkerWidget;
 class vtkRenderer;
+class vtkTextActor;
 
 namespace fivrs {
 
+class DrillActor;
 class VolumeScene;
 class VtkBridgeWidget;
 
@@ -59,6 +61,15 @@ class View3DWidget : public QWidget {
   void setCrosshairVisible(bool visible);
   bool crosshairVisible() const;
 
+  // The drill (burr, shaft, handpiece) at an LPS pose, casting its shadow on the anatomy; hidden
+  // until a drilling session shows it.
+  void setDrill(const Vec3& tip, const Vec3& axis, double burrDiameterMm, bool diamond, bool running, bool warning);
+  void hideDrill();
+  bool drillVisible() const;
+  // A line of text across the top of the view (critical-structure warnings); empty hides it.
+  void setOverlayText(const QString& text);
+  QString overlayText() const { return overlayText_; }
+
   // Schedules a repaint (Qt coalesces them); the frame is done when frameRendered() arrives.
   void render();
   // Renders now and returns the frame (RGB32, device pixels).
@@ -88,6 +99,9 @@ class View3DWidget : public QWidget {
   vtkSmartPointer<vtkRenderer> overlay_;   // layer 1: crosshair, same camera, drawn on top
   vtkSmartPointer<vtkAssembly> crosshair_;
   vtkSmartPointer<vtkOrientationMarkerWidget> marker_;
+  std::unique_ptr<DrillActor> drill_;
+  vtkSmartPointer<vtkTextActor> overlayTextActor_;
+  QString overlayText_;
   unsigned long charTag_ = 0, startTag_ = 0;
 };
 

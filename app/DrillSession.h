@@ -1,0 +1,96 @@
+#pragma once
+// A live drilling session in the workstation: the haptic loop on its own thread over the active
+// data set, the devices feeding it, and what comes back drained at display rate: carved voxels
+// into the displayed occupancy (the views upload only the touched box), the drill pose, force,
+// removed volume, warnings and the drill sound.
+#include <QObject>
+#include <QString>
+#include <QTimer>
+#include <memory>
+#include <vector>
+
+#include "core/Dataset.h"
+#include "sim/DrillInput.h"
+#include "sim/DrillParameters.h"
+#include "sim/LatestValue.h"
+#include "sim/SimulationOutput.h"
+
+namespace fivrs {
+
+class Document;
+class DrillSoundPlayer;
+namespace devices { class InputMixer; }
+namespace sim {
+class DrillSimulation;
+class SimulationChannel;
+class SimulationThread;
+}
+
+class DrillSession : public QObject {
+  Q_OBJECT
+ public:
+  explicit DrillSession(Document* document, QObject* parent = nullptr);
+  ~DrillSession() override;
+
+  // Starts drilling the active data set in real time. False with a user-readable *error when it
+  // has nothing to drill (no segmentation). The drill starts off.
+  bool start(QString* error);
+  void stop();
+  bool active() const { return thread_ != nullptr; }
+  std::shared_ptr<Dataset> dataset() const { return dataset_; }
+
+  // The devices' mixer writes the input the haptic thread reads (owned by the session).
+  devices::InputMixer* mixer() const { return mixer_; }
+  void setSound(DrillSoundPlayer* sound) { sound_ = sound; }
+
+  // Commands, queued to the haptic thread.
+  void setBurr(const sim::Burr& burr);
+  void setParameters(const sim::DrillParameters& parameters);
+  const sim::DrillParameters& parameters() const { return params_; }
+  void undoStroke();
+  void resetAnatomy();
+
+  // The anatomy as drilled so far: the segmentation with every removed voxel cleared (from the
+  // displayed occupancy, so it is safe while the loop runs).
+  std::shared_ptr<Dataset> drilledDataset() const;
+
+  // The newest state drained from the haptic thread, and the loop's health.
+  const sim::DrillState& state() const { return state_; }
+  double worstTickMicros() const;
+  double tickRateHz() const { return measuredRateHz_; }
+  QString warningText() const { return warningText_; }
+  QString segmentName(int index) const;
+
+  // Drains now (the timer does it every frame); tests call it.
+  void drain();
+
+ signals:
+  void activeChanged(bool active);
+  void stateUpdated();
+  void warningChanged(const QString& text);
+  void eventLogged(const QString& text);
+
+ private:
+  void handleEvent(const sim::SimEvent& e);
+  void placeGoalAboveAnatomy();
+
+  Document* document_;
+  std::shared_ptr<Dataset> dataset_;
+  std::unique_ptr<sim::DrillSimulation> sim_;
+  std::unique_ptr<sim::SimulationThread> thread_;
+  std::shared_ptr<sim::SimulationChannel> channel_;
+  sim::LatestValue<sim::DrillInput> input_;
+  devices::InputMixer* mixer_ = nullptr;
+  DrillSoundPlayer* sound_ = nullptr;
+  sim::DrillParameters params_;
+  sim::DrillState state_;
+  QTimer drainTimer_;
+  std::vector<sim::OccupancyChange> changes_;
+  std::vector<double> warningDistance_;  // per segment, +inf when not warned
+  QString warningText_;
+  uint64_t lastTicks_ = 0;
+  qint64 lastDrainMs_ = 0;
+  double measuredRateHz_ = 0.0;
+};
+
+}  // namespace fivrs

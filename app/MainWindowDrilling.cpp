@@ -1,0 +1,130 @@
+// MainWindow's drilling part: the live session over the active data set, its sound, the keyboard
+// as a drilling device on the 3D view, the Drill dock, and the drill drawn in the 3D view.
+#include <QFileDialog>
+#include <QMessageBox>
+#include <QStatusBar>
+#include <cmath>
+
+#include <vtkCamera.h>
+#include <vtkRenderer.h>
+
+#include "DrillDock.h"
+#include "core/Document.h"
+#include "DrillSession.h"
+#include "DrillSoundPlayer.h"
+#include "MainWindow.h"
+#include "devices/DeviceMonitor.h"
+#include "devices/DevicesModel.h"
+#include "devices/InputMixer.h"
+#include "devices/KeyboardMouseDevice.h"
+#include "io/DatasetWriter.h"
+#include "widgets/DevicesPanel.h"
+#include "widgets/View3DWidget.h"
+#include "widgets/VtkBridgeWidget.h"
+
+namespace fivrs {
+
+namespace {
+// The camera's frame (x right, y up, z towards the viewer) as a quaternion in LPS, so the
+// keyboard moves the drill the way the 3D view looks.
+sim::Quat cameraFrame(vtkCamera* camera) {
+  double d[3], up[3];
+  camera->GetDirectionOfProjection(d);
+  camera->GetViewUp(up);
+  const double z[3] = {-d[0], -d[1], -d[2]};
+  double x[3] = {up[1] * z[2] - up[2] * z[1], up[2] * z[0] - up[0] * z[2], up[0] * z[1] - up[1] * z[0]};
+  const double xl = std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
+  if (xl < 1e-9) return {0, 0, 0, 1};
+  for (double& c : x) c /= xl;
+  const double y[3] = {z[1] * x[2] - z[2] * x[1], z[2] * x[0] - z[0] * x[2], z[0] * x[1] - z[1] * x[0]};
+  // Rotation matrix with columns x, y, z -> quaternion (Shepperd).
+  const double m00 = x[0], m11 = y[1], m22 = z[2];
+  const double tr = m00 + m11 + m22;
+  sim::Quat q;
+  if (tr > 0) {
+    const double s = 2 * std::sqrt(tr + 1);
+    q = {(y[2] - z[1]) / s, (z[0] - x[2]) / s, (x[1] - y[0]) / s, 0.25 * s};
+  } else if (m00 > m11 && m00 > m22) {
+    const double s = 2 * std::sqrt(1 + m00 - m11 - m22);
+    q = {0.25 * s, (y[0] + x[1]) / s, (z[0] + x[2]) / s, (y[2] - z[1]) / s};
+  } else if (m11 > m22) {
+    const double s = 2 * std::sqrt(1 + m11 - m00 - m22);
+    q = {(y[0] + x[1]) / s, 0.25 * s, (z[1] + y[2]) / s, (z[0] - x[2]) / s};
+  } else {
+    const double s = 2 * std::sqrt(1 + m22 - m00 - m11);
+    q = {(z[0] + x[2]) / s, (z[1] + y[2]) / s, 0.25 * s, (x[1] - y[0]) / s};
+  }
+  return q;
+}
+}  // namespace
+
+std::pair<QWidget*, QWidget*> MainWindow::buildDrilling() {
+  sound_ = new DrillSoundPlayer({}, this);
+  drillSession_ = new DrillSession(document_.get(), this);
+  drillSession_->setSound(sound_);
+  keyboard_ = new devices::KeyboardMouseDevice(this);
+  // Keys drive the drill only while the 3D view has focus: typing elsewhere never moves it.
+  view3D_->bridge()->installEventFilter(keyboard_);
+  drillSession_->mixer()->addDevice(keyboard_);
+  // Foot pedals, SpaceMice and haptic devices as they are plugged in (libusb hot-plug, or a
+  // periodic scan where that is not available).
+  devicesModel_ = new devices::DevicesModel(this);
+  devicesModel_->addDevice(keyboard_);
+  deviceMonitor_ = new devices::DeviceMonitor({}, this);
+  auto* devicesPanel = new DevicesPanel(devicesModel_, drillSession_->mixer(), this);
+  connect(deviceMonitor_, &devices::DeviceMonitor::deviceAdded, this, [this](devices::InputDevice* d) {
+    drillSession_->mixer()->addDevice(d);
+    devicesModel_->addDevice(d);
+    statusBar()->showMessage(tr("Device connected: %1").arg(d->displayName()), 5000);
+  });
+  connect(deviceMonitor_, &devices::DeviceMonitor::backendChanged, devicesPanel, &DevicesPanel::setBackendText);
+  deviceMonitor_->start();
+  devicesPanel->setBackendText(deviceMonitor_->backendDescription());
+
+  auto* dock = new DrillDock(drillSession_, sound_, this);
+  connect(dock, &DrillDock::saveRequested, this, &MainWindow::saveDrilledWithDialog);
+  connect(drillSession_, &DrillSession::stateUpdated, this, &MainWindow::showDrillState);
+  connect(drillSession_, &DrillSession::warningChanged, this, [this](const QString& text) {
+    view3D_->setOverlayText(text);
+    if (!text.isEmpty()) statusBar()->showMessage(text, 3000);
+  });
+  connect(drillSession_, &DrillSession::activeChanged, this, [this](bool active) {
+    if (active) {
+      view3D_->bridge()->setFocus();
+      statusBar()->showMessage(tr("Drilling: click the 3D view and use the keys (Help > Keyboard and mouse), "
+                                  "or a pedal / SpaceMouse / haptic device"), 8000);
+    } else {
+      view3D_->hideDrill();
+      view3D_->setOverlayText(QString());
+    }
+  });
+  connect(drillSession_->mixer(), &devices::InputMixer::commandDeviceLost, this, [this](const QString& message) {
+    statusBar()->showMessage(message, 10000);
+    QMessageBox::warning(this, tr("Drill stopped"), message);
+  });
+  return {dock, devicesPanel};
+}
+
+void MainWindow::showDrillState() {
+  const sim::DrillState& s = drillSession_->state();
+  if (drillSession_->active() && document_->activeDataset() == drillSession_->dataset())
+    view3D_->setDrill(s.burr.position, s.burr.axis(), s.burrSpec.diameterMm, s.burrSpec.type == sim::BurrType::Diamond,
+                      s.drillOn && s.speed > 0, !drillSession_->warningText().isEmpty());
+  drillSession_->mixer()->setMotionFrame(cameraFrame(view3D_->renderer()->GetActiveCamera()));
+}
+
+void MainWindow::saveDrilledWithDialog() {
+  const std::shared_ptr<Dataset> drilled = drillSession_->drilledDataset();
+  if (!drilled) return;
+  const QString path = QFileDialog::getSaveFileName(this, tr("Save drilled anatomy"),
+                                                    QString::fromStdString(drilled->name) + "-drilled.seg.nrrd",
+                                                    tr("3D Slicer segmentation (*.seg.nrrd)"));
+  if (path.isEmpty()) return;
+  std::string error;
+  if (!writeDataset(*drilled, path.toStdString(), &error))
+    QMessageBox::warning(this, tr("Save drilled anatomy"), QString::fromStdString(error));
+  else
+    statusBar()->showMessage(tr("Saved %1").arg(path), 8000);
+}
+
+}  // namespace fivrs

@@ -1,0 +1,173 @@
+#include "DeviceMonitor.h"
+
+#include <hidapi.h>
+
+#include <QDir>
+#include <QFileInfo>
+
+#include "HidFootPedal.h"
+#include "SpaceMouse.h"
+#include "UsbHotplug.h"
+
+namespace fivrs::devices {
+namespace {
+
+constexpr int kSettleMs = 400;         // a HID/joystick node appears a moment after the USB device
+constexpr int kSecondLookMs = 1500;
+
+QString fromWide(const wchar_t* s) { return s ? QString::fromWCharArray(s).trimmed() : QString(); }
+
+// The system node a device reads from, when it is a file we can check.
+QString nodePath(const InputDevice* d) {
+  if (auto* js = qobject_cast<const JoystickPedal*>(d)) return js->path();
+  if (auto* hid = qobject_cast<const HidInputDevice*>(d))
+    return hid->info().path.startsWith(QLatin1String("/dev/")) ? hid->info().path : QString();
+  return {};
+}
+
+}  // namespace
+
+DeviceMonitor::DeviceMonitor(const DeviceMonitorOptions& options, QObject* parent)
+    : QObject(parent), options_(options) {
+  connect(&scanTimer_, &QTimer::timeout, this, &DeviceMonitor::rescan);
+  settleTimer_.setSingleShot(true);
+  connect(&settleTimer_, &QTimer::timeout, this, &DeviceMonitor::rescan);
+}
+
+DeviceMonitor::~DeviceMonitor() { stop(); }
+
+void DeviceMonitor::start() {
+  if (running_) return;
+  running_ = true;
+  QString why = tr("hotplug disabled");
+  bool hotplug = false;
+  if (options_.libusbHotplug) {
+    hotplug_ = std::make_unique<UsbHotplug>();
+    // Called on the hotplug thread: hand over to this object's thread and do nothing else there.
+    hotplug = hotplug_->start([this] { QMetaObject::invokeMethod(this, [this] { scheduleRescan(); }, Qt::QueuedConnection); },
+                              &why);
+    if (!hotplug) hotplug_.reset();
+  }
+  backend_ = hotplug ? tr("libusb hotplug")
+                     : tr("polling every %1 s (%2)").arg(options_.pollIntervalMs / 1000.0, 0, 'g', 2).arg(why);
+  scanTimer_.start(hotplug ? options_.safetyScanMs : options_.pollIntervalMs);
+  emit backendChanged(backend_);
+  rescan();
+}
+
+void DeviceMonitor::stop() {
+  scanTimer_.stop();
+  settleTimer_.stop();
+  if (hotplug_) hotplug_->stop();
+  hotplug_.reset();
+  running_ = false;
+}
+
+bool DeviceMonitor::hotplugActive() const { return hotplug_ && hotplug_->isRunning(); }
+
+QList<InputDevice*> DeviceMonitor::devices() const {
+  QList<InputDevice*> out;
+  for (const auto& d : devices_)
+    if (d) out.append(d.data());
+  return out;
+}
+
+void DeviceMonitor::scheduleRescan() {
+  if (!running_) return;
+  settleTimer_.start(kSettleMs);
+  QTimer::singleShot(kSecondLookMs, this, [this] {
+    if (running_) rescan();
+  });
+}
+
+void DeviceMonitor::rescan() {
+  markMissing();
+  if (options_.hid) scanHid();
+  if (options_.joysticks) scanJoysticks();
+}
+
+InputDevice* DeviceMonitor::byId(const QString& id) const {
+  for (const auto& d : devices_)
+    if (d && d->id() == id) return d.data();
+  return nullptr;
+}
+
+void DeviceMonitor::adopt(InputDevice* device) {
+  devices_.append(device);
+  emit deviceAdded(device);
+}
+
+void DeviceMonitor::scanHid() {
+  if (!HidInputDevice::ensureHidInit()) return;
+  hid_device_info* list = hid_enumerate(0, 0);
+  for (hid_device_info* p = list; p; p = p->next) {
+    if (!p->path) continue;
+    const auto known = findKnownHidDevice(p->vendor_id, p->product_id, {p->usage_page, p->usage}, p->interface_number);
+    if (!known) continue;
+    HidDeviceInfo info;
+    info.path = QString::fromLocal8Bit(p->path);
+    info.vendorId = p->vendor_id;
+    info.productId = p->product_id;
+    info.product = fromWide(p->product_string);
+    info.serial = fromWide(p->serial_number);
+    info.usage = {p->usage_page, p->usage};
+    info.interfaceNumber = p->interface_number;
+    InputDevice* existing = byId(HidInputDevice::stableId(info));
+    if (!existing) {
+      // Replugged without a serial number: the same model under a new path is the same device.
+      for (const auto& d : devices_) {
+        auto* hid = qobject_cast<HidInputDevice*>(d.data());
+        if (hid && !hid->isConnected() && hid->info().vendorId == info.vendorId && hid->info().productId == info.productId) {
+          existing = hid;
+          break;
+        }
+      }
+    }
+    if (existing) {
+      if (!existing->isConnected()) existing->reconnect(info.path);
+      continue;
+    }
+    const QString name = info.product.isEmpty() ? QString::fromUtf8(known->name) : info.product;
+    if (known->kind == DeviceKind::SpaceMouse) adopt(new SpaceMouse(info, name, this));
+    else adopt(new HidFootPedal(info, known->pedalFormat, name, this));
+  }
+  hid_free_enumeration(list);
+}
+
+void DeviceMonitor::scanJoysticks() {
+  const QDir dir(options_.joystickDir);
+  if (!dir.exists()) return;
+  const QStringList names =
+      dir.entryList({QStringLiteral("js*")}, QDir::System | QDir::Files | QDir::NoDotAndDotDot, QDir::Name);
+  for (const QString& n : names) {
+    const QString path = dir.absoluteFilePath(n);
+    if (ignoredJoysticks_.contains(path)) continue;
+    if (InputDevice* existing = byId(QStringLiteral("js:") + path)) {
+      if (!existing->isConnected()) existing->reconnect(path);
+      continue;
+    }
+    auto* pedal = new JoystickPedal(path, options_.joystickMapping, this);
+    bool wanted = options_.joystickNameFilter.isEmpty() || !pedal->isConnected();
+    for (const QString& f : options_.joystickNameFilter)
+      wanted = wanted || pedal->driverName().contains(f, Qt::CaseInsensitive);
+    if (!wanted) {
+      ignoredJoysticks_.insert(path);
+      delete pedal;
+      continue;
+    }
+    adopt(pedal);
+  }
+}
+
+void DeviceMonitor::markMissing() {
+  for (const auto& d : devices_) {
+    if (!d || d->connectionState() == ConnectionState::Disconnected) continue;
+    const QString node = nodePath(d.data());
+    if (!node.isEmpty() && !QFileInfo::exists(node)) d->markDisconnected(tr("unplugged"));
+  }
+  // A joystick that left may come back as another device under the same name.
+  for (auto it = ignoredJoysticks_.begin(); it != ignoredJoysticks_.end();)
+    it = QFileInfo::exists(*it) ? std::next(it) : ignoredJoysticks_.erase(it);
+}
+
+}  // namespace fivrs::devices

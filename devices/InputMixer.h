@@ -1,0 +1,125 @@
+#pragma once
+// Combines every input device into the one sim::DrillInput the haptic thread reads, and is the
+// only place the drill's safety rules live:
+//  - with a foot pedal attached the pedal alone turns the drill on (depth above a small threshold,
+//    or its switch) and sets the speed; the keyboard toggle is ignored;
+//  - with no pedal the drill runs only by the drill toggle (Space), at a settable default speed;
+//  - when a pedal or haptic device goes away, drillOn=false and commandDeviceConnected=false are
+//    published at once (the simulation stops the drill in its next tick), the toggle is cleared,
+//    and the drill stays off until the user turns it on again: a pedal that comes back, or was
+//    held down all along, must be released and pressed again.
+// The goal pose follows the first connected haptic device (through the HapticWorkspace, with
+// clutch re-anchoring); without one it integrates the velocity devices (keyboard, SpaceMouse in
+// drill mode) in the motion frame. Any device's clutch holds the goal.
+// The mixer is the single writer of the LatestValue. It runs on the thread that owns the devices
+// (the GUI thread); tick() is public so tests drive it without a timer.
+#include <QElapsedTimer>
+#include <QList>
+#include <QObject>
+#include <QPointer>
+#include <QSet>
+#include <QTimer>
+
+#include "GoalTracker.h"
+#include "InputDevice.h"
+#include "sim/Burr.h"
+#include "sim/DrillInput.h"
+#include "sim/LatestValue.h"
+
+namespace fivrs::devices {
+
+class InputMixer : public QObject {
+  Q_OBJECT
+ public:
+  explicit InputMixer(sim::LatestValue<sim::DrillInput>* output = nullptr, QObject* parent = nullptr);
+
+  // Devices are not owned; one that is destroyed counts as disconnected.
+  void addDevice(InputDevice* device);
+  void removeDevice(InputDevice* device);
+  QList<InputDevice*> devices() const;
+
+  // Settings.
+  void setDefaultSpeed(double speed);                    // no-pedal speed, clamped 0..1 (default 1)
+  double defaultSpeed() const { return defaultSpeed_; }
+  void setPedalThreshold(double threshold);              // pressed above this (default 0.05)
+  // With a haptic device attached its pose wins on the next tick; place it with the workspace.
+  void setGoal(const Pose& goal) { tracker_.setGoal(goal); publish(); }
+  void setGoalBounds(const Vec3& lo, const Vec3& hi) { tracker_.setBounds(lo, hi); publish(); }
+  void setMotionFrame(const Quat& cameraToLps) { tracker_.setMotionFrame(cameraToLps); }
+  void setHapticWorkspace(const HapticWorkspace& workspace) { tracker_.setWorkspace(workspace); }
+  void setBurr(const sim::Burr& burr) { burr_ = burr; }  // sync with the simulation, no signal
+  const sim::Burr& burr() const { return burr_; }
+
+  // Polls the devices and publishes every intervalMs (default 4 ms, 250 Hz).
+  void start(int intervalMs = 4);
+  void stop();
+  // One step: poll every device, combine, publish. dtS is clamped to 50 ms so a stalled GUI
+  // thread never turns into a jump of the goal.
+  void tick(double dtS);
+
+  // The drill toggle as a GUI button would use it (same rules as the Space key).
+  void toggleDrill();
+
+  const sim::DrillInput& current() const { return current_; }
+  bool pedalAttached() const;
+  bool hapticAttached() const;
+  const QString& statusMessage() const { return status_; }
+
+ signals:
+  void drillOnChanged(bool on);
+  void statusMessageChanged(const QString& message);
+  // A pedal or haptic device went away while it commanded the drill: say so in the GUI.
+  void commandDeviceLost(const QString& message);
+  // The user asked for another burr; the app hands it to the simulation as a command.
+  void burrChangeRequested(const fivrs::sim::Burr& burr);
+  // SpaceMouse in camera mode (motion frame; the app moves the 3D view's camera).
+  void cameraMotion(const fivrs::Vec3& translationMmPerS, const fivrs::Vec3& rotationRadPerS, double dtS);
+
+ private:
+  struct Entry {
+    QPointer<InputDevice> device;
+    const QObject* key = nullptr;  // QPointer is already null when destroyed() arrives
+    quint64 serial = 0;         // identity that survives the device's destruction
+    uint32_t capabilities = 0;  // cached: a destroyed device can no longer be asked
+    DeviceKind kind = DeviceKind::Keyboard;
+    QString name;
+    bool connected = false;     // as last seen, to act on each edge once
+    bool polled = false;        // read at least once since it connected: its levels are real
+  };
+  struct PedalReading {
+    bool attached = false;
+    double value = 0.0;
+    bool settled = true;  // every attached pedal has been read since it connected
+    QString name;
+  };
+  Entry* find(const QObject* device);
+  void onConnectionChanged(Entry& entry);
+  void onDeviceGone(Entry& entry, const QString& why);
+  void onAction(DeviceAction action);
+  void stepBurr(int direction);
+  PedalReading readPedals() const;
+  InputDevice* hapticDevice() const;
+  void updateGoal(double dtS);
+  void publish();
+  void updateStatus();
+
+  sim::LatestValue<sim::DrillInput>* output_;
+  QList<Entry> entries_;
+  quint64 nextSerial_ = 1;
+  QSet<quint64> lost_;  // command devices gone and neither back nor acknowledged by the user
+  QString lostMessage_;
+  GoalTracker tracker_;
+  sim::Burr burr_;
+  sim::DrillInput current_;
+  QString status_;
+  QTimer timer_;
+  QElapsedTimer clock_;
+  double defaultSpeed_ = 1.0;
+  double threshold_ = 0.05;
+  bool toggle_ = false;       // the keyboard drill toggle (no pedal)
+  bool pedalArmed_ = false;   // the pedal was seen released since it attached / since a loss
+  bool hadPedal_ = false;
+  bool hadHaptic_ = false;
+};
+
+}  // namespace fivrs::devices

@@ -1,0 +1,104 @@
+// A live drilling session in the workstation (Xvfb): the haptic thread carves the displayed
+// anatomy, the 3D view shows the drill and the warning, the Drill dock shows force and volume,
+// and stopping leaves a drilled anatomy that can be saved.
+#include <QDockWidget>
+#include <QLabel>
+#include <QPushButton>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include "../sim/DrillFixtures.h"
+#include "app/DrillDock.h"
+#include "app/DrillSession.h"
+#include "app/MainWindow.h"
+#include "core/Document.h"
+#include "devices/InputMixer.h"
+#include "io/DataSource.h"
+#include "io/DatasetWriter.h"
+#include "support/GuiTestMain.h"
+#include "widgets/View3DWidget.h"
+
+using namespace fivrs;
+
+class TestDrillSession : public QObject {
+  Q_OBJECT
+ private slots:
+  void drillingCarvesTheViewsAndWarnsNearTheNerve() {
+    MainWindow window;
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    // A 10 mm bone block with a nerve bar 2.5 mm below its top face.
+    auto block = test::makeBlock(10.0, 0.25, [](double x, double, double z) { return z >= 6.5 && z <= 7.0 && x >= 2; });
+    window.document()->addDataset(block);
+    DrillSession* session = window.drillSession();
+    QSignalSpy carved(window.document(), &Document::voxelsChanged);
+    QString error;
+    QVERIFY2(session->start(&error), qPrintable(error));
+    QVERIFY(block->occupancy);
+
+    // Down into the top face at x = y = 5 with the drill on: the mixer is the device.
+    devices::InputMixer* mixer = session->mixer();
+    mixer->setGoal(sim::Pose::fromTipAndAxis({5, 5, 12}, {0, 0, 1}));
+    mixer->toggleDrill();
+    for (int step = 0; step < 60; ++step) {
+      const double z = std::max(9.5, 12.0 - 0.1 * step);
+      mixer->setGoal(sim::Pose::fromTipAndAxis({5, 5, z}, {0, 0, 1}));
+      QTest::qWait(50);
+    }
+    QTRY_VERIFY_WITH_TIMEOUT(session->state().removedVolumeMm3 > 1.0, 5000);
+    QVERIFY(session->state().drillOn);
+    QVERIFY(carved.count() > 1);  // the whole box once at start, then the cut boxes
+    std::size_t cut = 0;
+    const uint8_t* occ = block->occupancy->data<uint8_t>();
+    for (std::size_t v = 0; v < block->occupancy->voxelCount(); ++v) cut += occ[v] < 128;
+    QVERIFY(cut > 0);
+    QVERIFY(window.view3D()->drillVisible());
+    QTRY_VERIFY_WITH_TIMEOUT(!session->warningText().isEmpty(), 5000);
+    QVERIFY(session->warningText().contains("Facial nerve"));
+    QCOMPARE(window.view3D()->overlayText(), session->warningText());
+    auto* dock = window.findChild<DrillDock*>();
+    QVERIFY(dock);
+    QVERIFY(dock->warningLabel()->isVisibleTo(dock));
+    QVERIFY(!dock->removedLabel()->text().startsWith("0.0"));
+
+    // Keyboard toggle off: no more removal.
+    mixer->toggleDrill();
+    QTRY_VERIFY_WITH_TIMEOUT(!session->state().drillOn, 2000);
+    const double removed = session->state().removedVolumeMm3;
+    QTest::qWait(200);
+    session->drain();
+    QCOMPARE(session->state().removedVolumeMm3, removed);
+
+    // The drilled anatomy saves and reads back with the hole.
+    QTemporaryDir dir;
+    const std::string out = dir.filePath("drilled.seg.nrrd").toStdString();
+    std::string writeError;
+    QVERIFY2(writeDataset(*session->drilledDataset(), out, &writeError), writeError.c_str());
+    const LoadResult back = loadDataSource(out);
+    QVERIFY(back.ok());
+    std::size_t holes = 0;
+    const uint8_t* lab = back.datasets.front()->segmentation->layer(0).data<uint8_t>();
+    for (std::size_t v = 0; v < block->occupancy->voxelCount(); ++v) holes += lab[v] == 0;
+    QCOMPARE(holes, cut);
+
+    window.view3D()->grabRendered().save(dir.filePath("drilling.png"));
+    if (qEnvironmentVariableIsSet("FIVRS_KEEP_SCREENSHOT")) window.grab().save(qEnvironmentVariable("FIVRS_KEEP_SCREENSHOT"));
+    session->stop();
+    QVERIFY(!session->active());
+    QVERIFY(!window.view3D()->drillVisible());
+  }
+
+  void aDataSetWithoutSegmentsCannotBeDrilled() {
+    MainWindow window;
+    auto ct = test::makeBlock(4.0, 0.5);
+    ct->segmentation.reset();
+    ct->image = std::make_shared<Volume>(ct->image->geometry(), ScalarType::Int16);
+    window.document()->addDataset(ct);
+    QString error;
+    QVERIFY(!window.drillSession()->start(&error));
+    QVERIFY2(error.contains("segmentation"), qPrintable(error));
+  }
+};
+
+FIVRS_GUI_TEST_MAIN(TestDrillSession)
+#include "test_drill_session.moc"

@@ -1,0 +1,41 @@
+#pragma once
+// The Devices dock: every input device with its status, the drill's safety status line (which
+// says when a pedal or haptic device went away), and a drill toggle button for machines
+// without a pedal. A thin view on devices::DevicesModel and devices::InputMixer.
+#include <QWidget>
+
+class QLabel;
+class QPushButton;
+class QTableView;
+
+namespace fivrs::devices {
+class DevicesModel;
+class InputMixer;
+}  // namespace fivrs::devices
+
+namespace fivrs {
+
+class DevicesPanel : public QWidget {
+  Q_OBJECT
+ public:
+  // Neither is owned; the mixer may be null (no drilling session yet).
+  DevicesPanel(devices::DevicesModel* model, devices::InputMixer* mixer, QWidget* parent = nullptr);
+
+  // "libusb hotplug" / "polling every 1 s (...)", from DeviceMonitor::backendChanged.
+  void setBackendText(const QString& text);
+
+  QTableView* table() const { return table_; }
+  QLabel* statusLabel() const { return status_; }
+  QPushButton* drillButton() const { return drillButton_; }
+
+ private:
+  void refreshDrillState();
+
+  devices::InputMixer* mixer_;
+  QTableView* table_;
+  QLabel* status_;
+  QLabel* backend_;
+  QPushButton* drillButton_;
+};
+
+}  // namespace fivrs
