@@ -6,6 +6,7 @@
 
 #include "DrillSoundPlayer.h"
 #include "core/Document.h"
+#include "devices/HapticDevice.h"
 #include "devices/InputMixer.h"
 #include "sim/DrillSimulation.h"
 #include "sim/OccupancyMirror.h"
@@ -68,6 +69,7 @@ bool DrillSession::start(QString* error) {
         // (and with it the devices) stalled: stop the drill rather than keep the last command.
         if (fresh) lastFresh = tick;
         else if (tick - lastFresh > staleTicks) in.drillOn = false;
+        if (devices::HapticDevice* h = haptic_.load(std::memory_order_acquire)) h->setForce(sim_->state().force);
         return true;
       },
       sim::Pacing::RealTime);
@@ -106,6 +108,19 @@ void DrillSession::placeGoalAboveAnatomy() {
   const Vec3 tip{0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1]), hi[2] + 5.0};
   mixer_->setGoalBounds({lo[0] - 20, lo[1] - 20, lo[2] - 20}, {hi[0] + 20, hi[1] + 20, hi[2] + 40});
   mixer_->setGoal(sim::Pose::fromTipAndAxis(tip, {0, 0, 1}));
+}
+
+void DrillSession::setHapticDevice(devices::HapticDevice* device) {
+  haptic_.store(device, std::memory_order_release);
+  if (!device) return;
+  connect(device, &QObject::destroyed, this, [this, device] {
+    devices::HapticDevice* expected = device;
+    haptic_.compare_exchange_strong(expected, nullptr);
+  });
+  sim::DrillParameters p = params_;
+  p.maxForceN = std::min(p.maxForceN, device->maxForceN());
+  p.stiffnessNPerMm = std::min(p.stiffnessNPerMm, device->maxStiffnessNPerMm());
+  setParameters(p);
 }
 
 void DrillSession::setBurr(const sim::Burr& burr) {

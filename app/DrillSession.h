@@ -6,6 +6,7 @@
 #include <QObject>
 #include <QString>
 #include <QTimer>
+#include <atomic>
 #include <memory>
 #include <vector>
 
@@ -19,7 +20,10 @@ namespace fivrs {
 
 class Document;
 class DrillSoundPlayer;
-namespace devices { class InputMixer; }
+namespace devices {
+class HapticDevice;
+class InputMixer;
+}
 namespace sim {
 class DrillSimulation;
 class SimulationChannel;
@@ -42,6 +46,9 @@ class DrillSession : public QObject {
   // The devices' mixer writes the input the haptic thread reads (owned by the session).
   devices::InputMixer* mixer() const { return mixer_; }
   void setSound(DrillSoundPlayer* sound) { sound_ = sound; }
+  // The haptic device that renders the force (null: none). The haptic thread sends it every
+  // tick's force; its limits cap the simulation's force and stiffness.
+  void setHapticDevice(devices::HapticDevice* device);
 
   // Commands, queued to the haptic thread.
   void setBurr(const sim::Burr& burr);
@@ -82,6 +89,7 @@ class DrillSession : public QObject {
   sim::LatestValue<sim::DrillInput> input_;
   devices::InputMixer* mixer_ = nullptr;
   DrillSoundPlayer* sound_ = nullptr;
+  std::atomic<devices::HapticDevice*> haptic_{nullptr};
   sim::DrillParameters params_;
   sim::DrillState state_;
   QTimer drainTimer_;

@@ -3,6 +3,7 @@
 #include <QFileDialog>
 #include <QMessageBox>
 #include <QStatusBar>
+#include <QTimer>
 #include <cmath>
 
 #include <vtkCamera.h>
@@ -15,6 +16,7 @@
 #include "MainWindow.h"
 #include "devices/DeviceMonitor.h"
 #include "devices/DevicesModel.h"
+#include "devices/HapticDevice.h"
 #include "devices/InputMixer.h"
 #include "devices/KeyboardMouseDevice.h"
 #include "io/DatasetWriter.h"
@@ -75,6 +77,7 @@ std::pair<QWidget*, QWidget*> MainWindow::buildDrilling() {
   connect(deviceMonitor_, &devices::DeviceMonitor::deviceAdded, this, [this](devices::InputDevice* d) {
     drillSession_->mixer()->addDevice(d);
     devicesModel_->addDevice(d);
+    if (auto* haptic = qobject_cast<devices::HapticDevice*>(d)) drillSession_->setHapticDevice(haptic);
     statusBar()->showMessage(tr("Device connected: %1").arg(d->displayName()), 5000);
   });
   connect(deviceMonitor_, &devices::DeviceMonitor::backendChanged, devicesPanel, &DevicesPanel::setBackendText);
@@ -98,9 +101,14 @@ std::pair<QWidget*, QWidget*> MainWindow::buildDrilling() {
       view3D_->setOverlayText(QString());
     }
   });
+  // Not a modal box: the trainee's hands are on the devices. The 3D view says it where they look.
   connect(drillSession_->mixer(), &devices::InputMixer::commandDeviceLost, this, [this](const QString& message) {
     statusBar()->showMessage(message, 10000);
-    QMessageBox::warning(this, tr("Drill stopped"), message);
+    const QString text = tr("Drill stopped: %1").arg(message);
+    view3D_->setOverlayText(text);
+    QTimer::singleShot(6000, this, [this, text] {
+      if (view3D_->overlayText() == text) view3D_->setOverlayText(drillSession_->warningText());
+    });
   });
   return {dock, devicesPanel};
 }

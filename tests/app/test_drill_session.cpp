@@ -13,6 +13,7 @@
 #include "app/MainWindow.h"
 #include "core/Document.h"
 #include "devices/InputMixer.h"
+#include "devices/SimulatedHapticDevice.h"
 #include "io/DataSource.h"
 #include "io/DatasetWriter.h"
 #include "support/GuiTestMain.h"
@@ -86,6 +87,34 @@ class TestDrillSession : public QObject {
     session->stop();
     QVERIFY(!session->active());
     QVERIFY(!window.view3D()->drillVisible());
+  }
+
+  void theHapticDeviceFeelsTheWallAndItsLossStopsTheDrill() {
+    MainWindow window;
+    auto block = test::makeBlock(10.0, 0.25);
+    window.document()->addDataset(block);
+    DrillSession* session = window.drillSession();
+    QString error;
+    QVERIFY2(session->start(&error), qPrintable(error));
+    devices::SimulatedHapticDevice stylus;
+    session->mixer()->addDevice(&stylus);
+    session->setHapticDevice(&stylus);
+    // The stylus maps 1:1 into the anatomy: press 1 mm into the top face with the drill off.
+    devices::HapticWorkspace identity;
+    session->mixer()->setHapticWorkspace(identity);
+    stylus.setStylusPose(sim::Pose::fromTipAndAxis({5, 5, 14}, {0, 0, 1}));
+    QTest::qWait(100);
+    stylus.setStylusPose(sim::Pose::fromTipAndAxis({5, 5, 11}, {0, 0, 1}));
+    QTRY_VERIFY_WITH_TIMEOUT(stylus.lastForce()[2] > 0.3, 3000);  // pushed back up, out of the bone
+    QCOMPARE(session->state().removedVolumeMm3, 0.0);
+    // With the haptic device commanding, unplugging it stops the drill at once.
+    session->mixer()->toggleDrill();
+    QTRY_VERIFY_WITH_TIMEOUT(session->state().drillOn || session->state().removedVolumeMm3 > 0, 3000);
+    stylus.unplug("cable pulled");
+    QTRY_VERIFY_WITH_TIMEOUT(!session->state().drillOn, 1000);
+    session->setHapticDevice(nullptr);
+    session->mixer()->removeDevice(&stylus);
+    session->stop();
   }
 
   void aDataSetWithoutSegmentsCannotBeDrilled() {
