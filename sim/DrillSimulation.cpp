@@ -59,14 +59,13 @@ void DrillSimulation::publishEvent(SimEventKind kind, int segment, double value)
   publisher_.publish(e);
 }
 
-void DrillSimulation::occupancyChanged(std::size_t voxel, uint8_t before, uint8_t after) {
+void DrillSimulation::occupancyChanged(std::size_t voxel, const Index3& ijk, uint8_t before, uint8_t after) {
   strokes_.recordChange(voxel, before);
   if (publisher_.hasOccupancySubscribers()) publisher_.publish(OccupancyChange{uint32_t(voxel), after});
   const int seg = grid_.segmentCodes()[voxel] - 1;
   if (seg < 0) return;
   removedUnits_[seg] += int(before) - int(after);
   if (before >= MaterialGrid::kSolidThreshold && after < MaterialGrid::kSolidThreshold) {
-    const Index3 ijk = grid_.indexOf(voxel);
     const SegmentMaterial& m = grid_.segments()[seg];
     publisher_.publish(VoxelRemoval{state_.time, ijk[0], ijk[1], ijk[2], m.labelValue, m.layer, seg, removalCount_++});
     ++removed_[seg].voxels;
@@ -124,12 +123,18 @@ const DrillState& DrillSimulation::step(const DrillInput& input) {
   const double k = params_.stiffnessNPerMm;
   const double lag = length(minus(goal, contact_.proxy()));
   const double push = std::min(k * lag, params_.maxForceN);
+  bool cut = false;
   if (state_.drillOn && state_.speed > 0 && lag > 0) {
+    cut = true;
     const double rate = nominalRemovalRateMm3PerS(contact_.burr()) * state_.speed *
                         std::min(1.0, push / params_.referenceForceN);
     contact_.cutToward(goal, rate * dt, *this);
   }
-  const MoveResult move = contact_.moveToward(goal);
+  // A cut that cleared its step has moved the burr this tick; the next tick moves and gathers
+  // again (one pass over the shell per tick keeps the tick time flat).
+  const bool advanced = cut && contact_.lastCutAdvanced();
+  const MoveResult move = advanced ? lastMove_ : contact_.moveToward(goal);
+  lastMove_ = move;
   const Vec3 proxy = contact_.proxy();
 
   // Force: spring to the proxy, damping of the motion into the surface, shaft, vibration.

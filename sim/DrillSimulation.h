@@ -62,7 +62,7 @@ class DrillSimulation : private MaterialChangeSink {
   std::shared_ptr<Volume> occupancyVolume() const;
 
  private:
-  void occupancyChanged(std::size_t voxel, uint8_t before, uint8_t after) override;
+  void occupancyChanged(std::size_t voxel, const Index3& ijk, uint8_t before, uint8_t after) override;
   void publishEvent(SimEventKind kind, int segment = -1, double value = 0.0);
   void updateDrillSwitch(const DrillInput& input);
   void updateWarnings();
@@ -83,6 +83,7 @@ class DrillSimulation : private MaterialChangeSink {
   bool deviceConnected_ = true;
   bool clutch_ = false;
   Vec3 lastGoalGrid_{0, 0, 0};
+  MoveResult lastMove_;
   uint64_t removalCount_ = 0;
   std::vector<SegmentRemoval> removed_;
   std::vector<int64_t> removedUnits_;      // per segment, 1/255 voxel units

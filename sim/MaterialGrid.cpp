@@ -72,7 +72,7 @@ MaterialGrid::MaterialGrid(const Dataset& dataset) : geometry_(dataset.geometry(
   for (int a = 0; a < 3; ++a) brickDims_[a] = (geometry_.dims[a] + kBrick - 1) / kBrick;
   brickSolid_.assign(std::size_t(brickDims_[0]) * brickDims_[1] * brickDims_[2], 0);
   for (std::size_t v = 0; v < n; ++v)
-    if (occupancy_[v] >= kSolidThreshold) ++brickSolid_[brickOf(v)];
+    if (occupancy_[v] >= kSolidThreshold) ++brickSolid_[brickOf(indexOf(v))];
 }
 
 Index3 MaterialGrid::indexOf(std::size_t voxel) const {
@@ -80,17 +80,12 @@ Index3 MaterialGrid::indexOf(std::size_t voxel) const {
   return {int(voxel % nx), int((voxel / nx) % ny), int(voxel / (nx * ny))};
 }
 
-std::size_t MaterialGrid::brickOf(std::size_t voxel) const {
-  const Index3 ijk = indexOf(voxel);
-  return (std::size_t(ijk[2] / kBrick) * brickDims_[1] + ijk[1] / kBrick) * brickDims_[0] + ijk[0] / kBrick;
-}
-
-bool MaterialGrid::setOccupancy(std::size_t voxel, uint8_t value) {
+bool MaterialGrid::setOccupancy(std::size_t voxel, const Index3& ijk, uint8_t value) {
   const bool wasSolid = occupancy_[voxel] >= kSolidThreshold;
   const bool isSolid = value >= kSolidThreshold;
   occupancy_[voxel] = value;
   if (wasSolid == isSolid) return false;
-  uint16_t& count = brickSolid_[brickOf(voxel)];
+  uint16_t& count = brickSolid_[brickOf(ijk)];
   count = static_cast<uint16_t>(isSolid ? count + 1 : count - 1);
   return true;
 }

@@ -59,7 +59,9 @@ class MaterialGrid {
 
   // Writes a voxel's new occupancy and keeps the brick counts; returns true when the voxel
   // crossed the solid threshold (removed or restored).
-  bool setOccupancy(std::size_t voxel, uint8_t value);
+  bool setOccupancy(std::size_t voxel, uint8_t value) { return setOccupancy(voxel, indexOf(voxel), value); }
+  // The same when the caller knows the voxel's i, j, k (the haptic path: no divisions).
+  bool setOccupancy(std::size_t voxel, const Index3& ijk, uint8_t value);
 
   Vec3 lpsToGrid(const Vec3& lps) const;
   Vec3 gridToLps(const Vec3& grid) const;
@@ -69,7 +71,9 @@ class MaterialGrid {
   Index3 indexOf(std::size_t voxel) const;
 
  private:
-  std::size_t brickOf(std::size_t voxel) const;
+  std::size_t brickOf(const Index3& ijk) const {
+    return (std::size_t(ijk[2] / kBrick) * brickDims_[1] + ijk[1] / kBrick) * brickDims_[0] + ijk[0] / kBrick;
+  }
   ImageGeometry geometry_;
   double voxelVolume_ = 1.0;
   double rampWidth_ = 1.0;
