@@ -1,6 +1,6 @@
 # The fronts: thin mains on the shared libraries.
-add_executable(fivrs-cli cli/main.cpp cli/RenderCommand.cpp cli/DrillCommand.cpp)
-target_link_libraries(fivrs-cli PRIVATE fivrs_io fivrs_sim nlohmann_json::nlohmann_json)
+add_executable(fivrs-cli cli/main.cpp cli/RenderCommand.cpp cli/DrillCommand.cpp cli/ReplayCommand.cpp)
+target_link_libraries(fivrs-cli PRIVATE fivrs_io fivrs_sim fivrs_io_replay nlohmann_json::nlohmann_json)
 target_link_libraries(fivrs-cli PRIVATE fivrs_vtk)
 
 # The drill sound plays through Qt Multimedia (PulseAudio on Linux); no device is fine at run time.

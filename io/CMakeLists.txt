@@ -7,6 +7,7 @@ add_subdirectory(nrrd)
 add_subdirectory(adf)
 add_subdirectory(nifti)
 add_subdirectory(dicom)
+add_subdirectory(recording)
 
 add_library(fivrs_io STATIC
   DemoTemporalBone.cpp

@@ -8,6 +8,9 @@
 
 #include "io/DataSource.h"
 #include "io/DatasetWriter.h"
+#include "io/recording/RecordingMetadata.h"
+#include "io/recording/ReplayCarving.h"
+#include "io/recording/SessionRecorder.h"
 #include "sim/DrillSimulation.h"
 #include "sim/Scenario.h"
 #include "sim/ScenarioRunner.h"
@@ -82,10 +85,30 @@ int runDrill(const std::vector<std::string>& args) {
   } catch (const std::invalid_argument& e) {
     return fail("'" + o.path + "': " + e.what());
   }
+  // The recorder drains its own channel on its own thread; the simulation never waits for disk
+  // in real time, and waits for the recorder (not the other way round) when running ahead.
+  fivrs::sim::ChannelOptions channelOptions;
+  channelOptions.occupancy = false;
+  auto channel = std::make_shared<fivrs::sim::SimulationChannel>(channelOptions);
+  fivrs::recording::RecorderOptions recorderOptions;
+  recorderOptions.folder = o.out;
+  recorderOptions.batchSeconds = o.batchSeconds;
+  recorderOptions.initialBurr = scenario.waypoints.front().burr;
+  std::string recordingError;
+  recorderOptions.onError = [&recordingError](const std::string& e) { if (recordingError.empty()) recordingError = e; };
+  fivrs::recording::SessionRecorder recorder(
+      recorderOptions,
+      fivrs::recording::RecordingMetadata::fromDataset(anatomy, fivrs::recording::anatomySha256(anatomy), o.participant),
+      *channel);
+  if (!recorder.start()) std::cerr << "error: recording to '" << o.out << "' failed: " << recorder.lastError()
+                                   << "; the session runs on without it\n";
+
   fivrs::sim::ScenarioRunOptions run;
   run.pacing = o.realtime ? fivrs::sim::Pacing::RealTime : fivrs::sim::Pacing::AsFastAsPossible;
+  run.channels.push_back(channel);
   const fivrs::sim::ScenarioRunSummary summary = fivrs::sim::runScenario(*sim, scenario, run);
-  std::vector<std::string> files;
+  recorder.stop();
+  const std::vector<std::string> files = recorder.files();
 
   if (!o.saveResult.empty()) {
     fivrs::Dataset drilled = anatomy;
@@ -117,5 +140,6 @@ int runDrill(const std::vector<std::string>& args) {
     for (const auto& [name, r] : removed.items())
       std::cout << "  " << name << ": " << r["voxels"] << " voxels, " << r["volume_mm3"] << " mm^3\n";
   }
+  if (!recorder.ok()) return fail("the recording in '" + o.out + "' is incomplete: " + recorder.lastError());
   return 0;
 }

@@ -8,6 +8,8 @@
 #include <vtkRenderer.h>
 
 #include "io/DataSource.h"
+#include "io/recording/ReplayCarving.h"
+#include "io/recording/SessionReader.h"
 #include "vtk_ext/CtPresets.h"
 #include "vtk_ext/OffscreenRenderer.h"
 
@@ -16,6 +18,7 @@ const char* const kRenderUsage =
     "         [--mode labels|labels-ct|dvr] [--smoothing-method fast|fivrs] [--lighting phong|matcap]\n"
     "         [--background gradient|black|grey|white] [--sample-distance MM]\n"
     "         [--crop I0,I1,J0,J1,K0,K1] [--azimuth DEG] [--elevation DEG] [--series UID]\n"
+    "         [--carve REC]              (REC: a recording folder or file; its removals are applied first)\n"
     "                                      render PATH offscreen like the 3D view (needs an X display)\n";
 
 namespace {
@@ -38,7 +41,7 @@ bool parseNumber(const std::string& s, double* out) {
 }
 
 struct Options {
-  std::string path, out, seriesUid;
+  std::string path, out, seriesUid, carve;
   int width = 512, height = 512;
   fivrs::RenderSettings settings;
   bool modeGiven = false, presetGiven = false;
@@ -109,6 +112,8 @@ std::string parse(const std::vector<std::string>& args, Options* o) {
         (a == "--azimuth" ? o->azimuth : o->elevation) = number;
       } else if (a == "--series") {
         o->seriesUid = *v;
+      } else if (a == "--carve") {
+        o->carve = *v;
       } else {
         return "unknown option '" + a + "' for render; see fivrs-cli --help";
       }
@@ -143,7 +148,15 @@ int runRender(const std::vector<std::string>& args) {
     return fail("'" + o.path + "' holds " + std::to_string(result.datasets.size()) +
                 " volumes; pick one with --series (" + ids + ")");
   }
-  const auto dataset = result.datasets.front();
+  std::shared_ptr<fivrs::Dataset> dataset = result.datasets.front();
+  if (!o.carve.empty()) {
+    // The recording's removals, applied to this anatomy (its grid must be the recording's).
+    const fivrs::recording::Recording rec = fivrs::recording::readRecording(o.carve);
+    if (!rec.meta.anatomySha256.empty() && fivrs::recording::anatomySha256(*dataset) != rec.meta.anatomySha256)
+      std::cerr << "warning: '" << o.path << "' is not the anatomy '" << rec.meta.anatomy
+                << "' the recording was made on (SHA-256 differs); carving it anyway\n";
+    dataset = fivrs::recording::drilledAnatomy(*dataset, fivrs::recording::removedMaskAt(rec, dataset->geometry()));
+  }
   // A preset names a CT look: asking for one without a mode means "show the CT".
   if (o.presetGiven && !o.modeGiven) o.settings.mode = fivrs::RenderMode::Dvr;
   std::string why;

@@ -11,6 +11,7 @@
 #include "io/DatasetWriter.h"
 #include "io/InfoJson.h"
 #include "DrillCommand.h"
+#include "ReplayCommand.h"
 #include "RenderCommand.h"
 
 namespace {
@@ -22,6 +23,8 @@ constexpr const char* kUsage =
     "  render PATH --out FILE.png [...]    render like the 3D view (fivrs-cli render --help)\n"
     "  drill PATH --scenario S.json --out DIR [--realtime] [--save-result F.seg.nrrd] [--json]\n"
     "                                      run a scripted drilling session and record it\n"
+    "  replay REC --out F.seg.nrrd [--anatomy PATH] [--until S]\n"
+    "                                      apply a recording's removals to its anatomy\n"
     "PATH: a DICOM file or folder, .nrrd/.nhdr, .seg.nrrd, .nii/.nii.gz, an ADF .yaml,\n"
     "      or demo:temporal-bone[?spacing=MM]\n";
 
@@ -95,6 +98,7 @@ int main(int argc, char** argv) {
     if (command == "convert") return runConvert(args);
     if (command == "render") return runRender(args);
     if (command == "drill") return runDrill(args);
+    if (command == "replay") return runReplay(args);
     return fail("unknown command '" + command + "'; see fivrs-cli --help");
   } catch (const std::bad_alloc&) {
     return fail("out of memory while running '" + command + "'; close other programs or use a smaller data set");

@@ -4,5 +4,5 @@ fivrs_add_test(test_volume_render SOURCES test_volume_render.cpp LIBS fivrs_vtk 
 # fivrs-cli render, called in-process (the command's own source, the libraries the CLI links).
 fivrs_add_test(test_render_command
   SOURCES test_render_command.cpp ${FIVRS_SOURCE_DIR}/app/cli/RenderCommand.cpp
-  LIBS fivrs_vtk fivrs_io GUI)
+  LIBS fivrs_vtk fivrs_io fivrs_io_replay GUI)
 target_include_directories(test_render_command PRIVATE ${FIVRS_SOURCE_DIR}/app/cli)

@@ -1,0 +1,33 @@
+# Session recording and reading (HDF5, INTERFACES.md "Recording"). Qt Core only; no widgets, no VTK.
+if(NOT HDF5_FOUND)
+  find_package(HDF5 REQUIRED COMPONENTS C CXX)
+endif()
+
+add_library(fivrs_io_recording STATIC
+  RecordingSchema.h StorageLayout.h Recording.h
+  RecordingMetadata.cpp RecordingMetadata.h
+  Hdf5Util.cpp Hdf5Util.h
+  Hdf5Column.cpp Hdf5Column.h
+  GroupWriters.cpp GroupWriters.h
+  MetadataIo.cpp MetadataIo.h
+  RecordingFile.cpp RecordingFile.h
+  EventText.cpp EventText.h
+  SessionNaming.cpp SessionNaming.h
+  SessionRecorder.cpp SessionRecorder.h
+  RecordingFileReader.cpp RecordingFileReader.h
+  SessionReader.cpp SessionReader.h)
+target_compile_definitions(fivrs_io_recording PRIVATE FIVRS_VERSION="${PROJECT_VERSION}")
+# HDF5's headers are included by the public headers (H5Cpp.h in Hdf5Column.h...): PUBLIC.
+if(TARGET HDF5::HDF5)
+  target_link_libraries(fivrs_io_recording PUBLIC HDF5::HDF5)
+else()
+  target_include_directories(fivrs_io_recording SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
+  target_compile_definitions(fivrs_io_recording PUBLIC ${HDF5_DEFINITIONS})
+  target_link_libraries(fivrs_io_recording PUBLIC ${HDF5_CXX_LIBRARIES} ${HDF5_LIBRARIES})
+endif()
+find_package(Threads REQUIRED)
+target_link_libraries(fivrs_io_recording PUBLIC fivrs_sim fivrs_core Qt6::Core Threads::Threads)
+
+# Replaying a recording onto its anatomy needs the readers of every format (fivrs_io).
+add_library(fivrs_io_replay STATIC ReplayCarving.cpp ReplayCarving.h)
+target_link_libraries(fivrs_io_replay PUBLIC fivrs_io_recording fivrs_io)

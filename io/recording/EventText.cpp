@@ -1,0 +1,24 @@
+#include "EventText.h"
+
+#include <cmath>
+
+namespace fivrs::recording {
+
+std::string eventValueText(const sim::SimEvent& e, const RecordingMetadata& meta) {
+  using K = sim::SimEventKind;
+  switch (e.kind) {
+    case K::WarningEnter:
+    case K::WarningLeave:
+    case K::CriticalViolation: {
+      const std::string name = meta.segmentName(e.segmentIndex);
+      if (!name.empty()) return name;
+      return e.segmentIndex < 0 ? std::string() : "segment " + std::to_string(e.segmentIndex);
+    }
+    case K::BurrChange: return sim::burrLabel(e.burr);
+    case K::StrokeUndone:
+    case K::Reset: return std::to_string(static_cast<long long>(std::llround(e.value)));
+    default: return {};
+  }
+}
+
+}  // namespace fivrs::recording

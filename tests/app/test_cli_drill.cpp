@@ -1,0 +1,141 @@
+// fivrs-cli drill / replay / render --carve (INTERFACES.md), in-process: a scripted stroke into a
+// bone block is recorded, replays to exactly the simulation's own result, and carves the render.
+#include <QDir>
+#include <QFile>
+#include <QImage>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <iostream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "DrillCommand.h"
+#include "ImageCompare.h"
+#include "RenderCommand.h"
+#include "ReplayCommand.h"
+#include "io/DataSource.h"
+#include "io/DatasetWriter.h"
+#include "io/Sha256.h"
+#include "io/recording/SessionReader.h"
+#include "../sim/DrillFixtures.h"
+
+namespace {
+
+struct Run {
+  int rc = -1;
+  std::string out, err;
+};
+
+template <typename F> Run capture(F&& command) {
+  std::ostringstream out, err;
+  std::streambuf* o = std::cout.rdbuf(out.rdbuf());
+  std::streambuf* e = std::cerr.rdbuf(err.rdbuf());
+  Run r;
+  r.rc = command();
+  std::cout.rdbuf(o);
+  std::cerr.rdbuf(e);
+  r.out = out.str();
+  r.err = err.str();
+  return r;
+}
+
+std::string sha(const std::string& path) {
+  const fivrs::LoadResult r = fivrs::loadDataSource(path);
+  return r.ok() ? fivrs::sha256Hex(r.datasets.front()->image->bytes().data(), r.datasets.front()->image->bytes().size()) : "";
+}
+
+}  // namespace
+
+class TestCliDrill : public QObject {
+  Q_OBJECT
+ private:
+  QTemporaryDir dir_;
+  std::string path(const char* name) { return QDir(dir_.path()).filePath(name).toStdString(); }
+
+ private slots:
+  void initTestCase() {
+    std::string error;
+    QVERIFY2(fivrs::writeDataset(*fivrs::test::makeBlock(10.0, 0.25), path("block.seg.nrrd"), &error), error.c_str());
+    QFile s(QString::fromStdString(path("stroke.json")));
+    QVERIFY(s.open(QIODevice::WriteOnly));
+    // In through the face x = 0 to x = 4 at the centre, a second of dwell, a burr change.
+    s.write(R"({"rate_hz": 1000, "waypoints": [
+      {"t": 0, "tip": [-3, 5, 5], "axis": [-1, 0, 0], "drill_on": true, "burr_mm": 2, "burr_type": "cutting", "speed": 1},
+      {"t": 3, "tip": [4, 5, 5], "drill_on": true, "speed": 1},
+      {"t": 4, "tip": [4, 5, 5], "drill_on": false, "burr_mm": 4, "speed": 0},
+      {"t": 4.5, "tip": [-3, 5, 5]}]})");
+  }
+
+  void drillRecordsAndReplaysExactly() {
+    const Run d = capture([&] {
+      return runDrill({path("block.seg.nrrd"), "--scenario", path("stroke.json"), "--out", path("rec"),
+                       "--save-result", path("sim.seg.nrrd"), "--batch-seconds", "2", "--json"});
+    });
+    QVERIFY2(d.rc == 0, d.err.c_str());
+    const nlohmann::json summary = nlohmann::json::parse(d.out);
+    const double removed = summary["removed_volume_mm3"].get<double>();
+    // A 2 mm burr 4 mm deep: pi r^2 L + 2/3 pi r^3.
+    const double expected = 3.14159265 * 4 + 2.0 / 3 * 3.14159265;
+    QVERIFY2(std::abs(removed / expected - 1) < 0.05, d.out.c_str());
+    QCOMPARE(int(summary["files"].size()), 3);  // 4.5 s in 2 s batches
+    QCOMPARE(summary["ticks"].get<int>(), 4501);
+    QVERIFY(summary["removed"].contains("Bone"));
+
+    const fivrs::recording::Recording rec = fivrs::recording::readRecording(path("rec"));
+    QCOMPARE(rec.files.size(), std::size_t(3));
+    QCOMPARE(uint64_t(rec.removals.size()), summary["removed"]["Bone"]["voxels"].get<uint64_t>());
+    for (std::size_t i = 0; i < rec.removals.size(); ++i) QCOMPARE(rec.removals[i].eventIndex, uint64_t(i));
+    QVERIFY(rec.burrChanges.size() >= 2);
+
+    const Run r = capture([&] { return runReplay({path("rec"), "--out", path("replay.seg.nrrd")}); });
+    QVERIFY2(r.rc == 0, r.err.c_str());
+    QCOMPARE(sha(path("replay.seg.nrrd")), sha(path("sim.seg.nrrd")));
+    QVERIFY(sha(path("replay.seg.nrrd")) != sha(path("block.seg.nrrd")));
+    // Half way through the stroke less is gone than at the end.
+    QCOMPARE(capture([&] { return runReplay({path("rec"), "--out", path("half.seg.nrrd"), "--until", "1.5"}); }).rc, 0);
+    QVERIFY(sha(path("half.seg.nrrd")) != sha(path("replay.seg.nrrd")));
+  }
+
+  void renderCarvesTheRecordedRemovals() {
+    const std::string plain = path("plain.png"), carved = path("carved.png");
+    const std::vector<std::string> common{"--size", "128x128", "--azimuth", "-90"};
+    std::vector<std::string> a{path("block.seg.nrrd"), "--out", plain}, b{path("block.seg.nrrd"), "--out", carved, "--carve", path("rec")};
+    a.insert(a.end(), common.begin(), common.end());
+    b.insert(b.end(), common.begin(), common.end());
+    QCOMPARE(capture([&] { return runRender(a); }).rc, 0);
+    const Run c = capture([&] { return runRender(b); });
+    QVERIFY2(c.rc == 0, c.err.c_str());
+    QVERIFY(fivrs::test::compareImages(QImage(QString::fromStdString(plain)), QImage(QString::fromStdString(carved))).meanAbsDiff > 0.5);
+  }
+
+  void badInputIsOneErrorLine() {
+    const Run noScenario = capture([&] { return runDrill({path("block.seg.nrrd"), "--out", path("x")}); });
+    QCOMPARE(noScenario.rc, 2);
+    QVERIFY(QString::fromStdString(noScenario.err).contains("--scenario"));
+    // (fivrs-cli's main turns an exception into one "error:" line and exit code 2.)
+    const Run badReplay = capture([&] {
+      try {
+        return runReplay({path("nothing-here"), "--out", path("y.seg.nrrd")});
+      } catch (const std::exception& e) {
+        std::cerr << e.what();
+        return 2;
+      }
+    });
+    QCOMPARE(badReplay.rc, 2);
+    QVERIFY2(QString::fromStdString(badReplay.err).contains("nothing-here"), badReplay.err.c_str());
+    // A file where the recording folder should be: told, nothing else is lost.
+    QFile blocker(QString::fromStdString(path("blocker")));
+    QVERIFY(blocker.open(QIODevice::WriteOnly));
+    blocker.close();
+    const Run blocked = capture([&] {
+      return runDrill({path("block.seg.nrrd"), "--scenario", path("stroke.json"), "--out", path("blocker/rec")});
+    });
+    QCOMPARE(blocked.rc, 2);
+    QVERIFY(QString::fromStdString(blocked.err).contains("blocker"));
+  }
+};
+
+QTEST_GUILESS_MAIN(TestCliDrill)
+#include "test_cli_drill.moc"

@@ -1,0 +1,21 @@
+# Session recorder and reader (io/recording): round trip across batch files, metadata, never
+# overwrite, unwritable folder, disk full (RLIMIT_FSIZE in a child), SIGKILL in a child, and an
+# h5py check of the schema. The binary is its own child process (RecordingTest.h).
+fivrs_add_test(test_recording
+  SOURCES RecordingTest.h RecordingTestUtil.h SyntheticSession.h SyntheticSession.cpp
+          test_recording_main.cpp test_recording_roundtrip.cpp test_recording_failures.cpp
+          test_recording_crash.cpp
+  LIBS fivrs_io_recording)
+target_compile_definitions(test_recording PRIVATE FIVRS_RECORDING_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+set_tests_properties(test_recording PROPERTIES TIMEOUT 240)
+
+# The schema as h5py sees it (python3-h5py, python3-numpy from Debian).
+add_test(NAME test_recording_schema_h5py
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_recording.py --writer $<TARGET_FILE:test_recording>)
+
+# Storage measurements behind StorageLayout's defaults and the SWMR choice (not a test):
+#   build/tests/recording_probe compression | kill swmr|flush N
+add_executable(recording_probe recording_probe.cpp SyntheticSession.cpp)
+target_link_libraries(recording_probe PRIVATE fivrs_io_recording)
+target_include_directories(recording_probe PRIVATE ${FIVRS_SOURCE_DIR}/tests)
+set_target_properties(recording_probe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)

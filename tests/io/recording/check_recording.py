@@ -1,0 +1,159 @@
+#!/usr/bin/python3
+"""h5py's view of FIVRS recordings (INTERFACES.md "Recording (HDF5)").
+
+  check_recording.py --writer TEST_BINARY    runs TEST_BINARY --write-sample DIR (7 s, 3-s batches)
+                                             and checks names, shapes, dtypes and /metadata
+  check_recording.py --killed DIR --min-seconds S
+                                             a recording whose writer was SIGKILLed: every file
+                                             opens (normally or swmr=True), poses reach S seconds
+Prints what is wrong and exits 1, or exits 0.
+"""
+import argparse, glob, os, subprocess, sys, tempfile
+
+import h5py
+import numpy as np
+
+PD = "physics_data/intermittent_data/"
+POSES = "physics_data/continuous_data/high_frequency_poses/"
+# dataset -> (dtype kind and size, trailing shape)
+SCHEMA = {
+    PD + "voxels_removed/voxel_removed": ("i4", (3,)),
+    PD + "voxels_removed/voxel_label": ("i4", ()),
+    PD + "voxels_removed/voxel_layer": ("i4", ()),
+    PD + "voxels_removed/voxel_time_stamp": ("f8", ()),
+    PD + "voxels_removed/event_index": ("u8", ()),
+    PD + "voxels_restored/voxel_restored": ("i4", (3,)),
+    PD + "voxels_restored/voxel_label": ("i4", ()),
+    PD + "voxels_restored/voxel_layer": ("i4", ()),
+    PD + "voxels_restored/time_stamp": ("f8", ()),
+    PD + "voxels_restored/removals_before": ("u8", ()),
+    PD + "burr_change/burr_size": ("f8", ()),
+    PD + "burr_change/burr_type": ("S", ()),
+    PD + "burr_change/time_stamp": ("f8", ()),
+    PD + "drill_force_feedback/wrench": ("f8", (6,)),
+    PD + "drill_force_feedback/time_stamp": ("f8", ()),
+    PD + "events/time_stamp": ("f8", ()),
+    PD + "events/kind": ("S", ()),
+    PD + "events/value": ("S", ()),
+    PD + "events/value_number": ("f8", ()),
+}
+for obj in ("drill", "burr", "camera"):
+    SCHEMA[POSES + obj + "_pose/time_stamp"] = ("f8", ())
+    SCHEMA[POSES + obj + "_pose/pose"] = ("f8", (7,))
+GROUPS = {}  # group -> datasets, all of one length
+for name in SCHEMA:
+    GROUPS.setdefault(name.rsplit("/", 1)[0], []).append(name)
+
+bad = []
+
+
+def fail(msg):
+    bad.append(msg)
+
+
+def open_any(path):
+    try:
+        return h5py.File(path, "r")
+    except Exception:
+        return h5py.File(path, "r", swmr=True)
+
+
+def as_str(v):
+    return v.decode() if isinstance(v, bytes) else str(v)
+
+
+def check_file(path, expect_index=None):
+    base = os.path.basename(path)
+    with open_any(path) as h:
+        m = h["metadata"].attrs
+        for a in ("schema", "schema_version", "session_id", "file_index", "software_version", "created_utc",
+                  "participant", "anatomy", "anatomy_sha256", "dims", "spacing_mm", "origin", "direction"):
+            if a not in m: fail(f"{base}: /metadata has no attribute {a}")
+        if as_str(m.get("schema", "")) != "fivrs-recording": fail(f"{base}: schema is {m.get('schema')!r}")
+        if int(m.get("schema_version", 0)) != 1: fail(f"{base}: schema_version {m.get('schema_version')}")
+        if expect_index is not None and int(m.get("file_index", -1)) != expect_index:
+            fail(f"{base}: file_index {m.get('file_index')}, expected {expect_index}")
+        if np.shape(m.get("dims")) != (3,) or np.shape(m.get("spacing_mm")) != (3,) or np.shape(m.get("direction")) != (3, 3):
+            fail(f"{base}: dims/spacing_mm/direction shapes {np.shape(m.get('dims'))} {np.shape(m.get('spacing_mm'))} {np.shape(m.get('direction'))}")
+        seg = h["metadata/segments"]
+        if set(seg.dtype.names or ()) != {"label_value", "layer", "name", "colour", "critical"}:
+            fail(f"{base}: /metadata/segments fields {seg.dtype.names}")
+        for name, (dtype, tail) in SCHEMA.items():
+            if name not in h: fail(f"{base}: missing {name}"); continue
+            d = h[name]
+            kind = d.dtype.kind + ("" if dtype == "S" else str(d.dtype.itemsize))
+            if kind != dtype: fail(f"{base}: {name} dtype {d.dtype}, expected {dtype}")
+            if d.shape[1:] != tail: fail(f"{base}: {name} shape {d.shape}, expected (N,{tail})")
+            if d.maxshape[0] is not None: fail(f"{base}: {name} is not extendable")
+            if d.chunks is None: fail(f"{base}: {name} is not chunked")
+        for group, names in GROUPS.items():
+            lengths = {h[n].shape[0] for n in names if n in h}
+            if len(lengths) > 1: fail(f"{base}: {group} datasets differ in length {sorted(lengths)}")
+        out = {k: h[k][:] for k in SCHEMA if k in h}
+        out["_session"] = as_str(m.get("session_id", ""))
+        out["_segments"] = [as_str(n) for n in seg["name"]] if len(seg) else []
+        return out
+
+
+def monotonic(t):
+    return len(t) < 2 or bool(np.all(np.diff(t) >= 0))
+
+
+def check_writer(binary):
+    with tempfile.TemporaryDirectory() as tmp:
+        p = subprocess.run([binary, "--write-sample", tmp], capture_output=True, text=True, timeout=120)
+        if p.returncode: print(f"--write-sample failed ({p.returncode}): {p.stderr[-300:]}"); sys.exit(1)
+        files = sorted(glob.glob(tmp + "/*.h5"))
+        if [os.path.basename(f) for f in files] != [f"sample_{i:04d}.h5" for i in range(3)]:
+            print(f"expected sample_0000..0002.h5, found {[os.path.basename(f) for f in files]}"); sys.exit(1)
+        data = [check_file(f, i) for i, f in enumerate(files)]
+        idx = np.concatenate([d[PD + "voxels_removed/event_index"] for d in data])
+        if len(idx) == 0 or idx[0] != 0 or not np.all(np.diff(idx) == 1): fail("event_index is not 0,1,2,... across files")
+        for i, d in enumerate(data):
+            t = d[POSES + "drill_pose/time_stamp"]
+            if len(t) == 0: fail(f"file {i}: no drill poses"); continue
+            if not (3 * i <= t[0] and t[-1] < 3 * (i + 1)): fail(f"file {i}: poses from {t[0]} to {t[-1]}, expected [{3*i}, {3*(i+1)})")
+            if not monotonic(t): fail(f"file {i}: drill_pose time_stamp goes back")
+            q = d[POSES + "drill_pose/pose"][:, 3:]
+            if not np.allclose(np.linalg.norm(q, axis=1), 1.0): fail(f"file {i}: quaternions are not unit")
+            if len(d[POSES + "camera_pose/pose"]) != 0: fail(f"file {i}: camera_pose is not empty")
+            b = d[PD + "burr_change/time_stamp"]
+            if len(b) == 0 or b[0] != 3 * i: fail(f"file {i}: does not start with the mounted burr (burr_change at {b})")
+        kinds = [k.decode() for d in data for k in d[PD + "events/kind"]]
+        values = [v.decode() for d in data for v in d[PD + "events/value"]]
+        if "warning_enter" not in kinds: fail(f"no warning_enter event in {kinds}")
+        elif values[kinds.index("warning_enter")] != "Facial nerve": fail(f"warning value {values[kinds.index('warning_enter')]!r}")
+        types = [v.decode() for d in data for v in d[PD + "burr_change/burr_type"]]
+        if types[-1] != "diamond": fail(f"burr types {types}")
+        if sum(len(d[PD + "voxels_restored/removals_before"]) for d in data) != 500: fail("expected 500 restored voxels")
+        if data[0]["_segments"] != ["Bone", "Facial nerve"]: fail(f"segments {data[0]['_segments']}")
+        return f"{len(files)} files, {len(idx)} removals"
+
+
+def check_killed(folder, min_seconds):
+    files = sorted(glob.glob(folder + "/*.h5"))
+    if not files: print("no files"); sys.exit(1)
+    last, idx = 0.0, []
+    for f in files:
+        try:
+            d = check_file(f)
+        except Exception as ex:
+            fail(f"{os.path.basename(f)} does not open: {ex}"); continue
+        t = d[POSES + "drill_pose/time_stamp"]
+        if len(t): last = max(last, float(t[-1]))
+        if not monotonic(t): fail(f"{os.path.basename(f)}: drill_pose time_stamp goes back (fill rows?)")
+        idx.append(d[PD + "voxels_removed/event_index"])
+    e = np.concatenate(idx) if idx else np.array([])
+    if len(e) and (e[0] != 0 or not np.all(np.diff(e) == 1)): fail("event_index is not 0,1,2,... across files")
+    if last < min_seconds: fail(f"poses end at {last:.2f} s, expected >= {min_seconds:.2f}")
+    return f"{len(files)} files, poses to {last:.2f} s"
+
+
+ap = argparse.ArgumentParser()
+ap.add_argument("--writer")
+ap.add_argument("--killed")
+ap.add_argument("--min-seconds", type=float, default=0.0)
+a = ap.parse_args()
+msg = check_writer(a.writer) if a.writer else check_killed(a.killed, a.min_seconds)
+if bad: print("; ".join(bad)[:3000]); sys.exit(1)
+print("ok: " + msg)
