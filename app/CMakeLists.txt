@@ -16,7 +16,7 @@ add_library(fivrs_app STATIC
   DrillSession.cpp DrillSession.h
   DrillDock.cpp DrillDock.h
   MainWindowDrilling.cpp)
-target_link_libraries(fivrs_app PUBLIC fivrs_io fivrs_widgets fivrs_sim fivrs_devices Qt6::Multimedia)
+target_link_libraries(fivrs_app PUBLIC fivrs_io fivrs_widgets fivrs_sim fivrs_devices fivrs_io_replay Qt6::Multimedia)
 target_compile_definitions(fivrs_app PRIVATE
   FIVRS_VERSION="${PROJECT_VERSION}"
   FIVRS_ITK_VERSION="${ITK_VERSION}"

@@ -2,7 +2,11 @@
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDir>
 #include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QLineEdit>
+#include <QStandardPaths>
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -64,6 +68,24 @@ DrillDock::DrillDock(DrillSession* session, DrillSoundPlayer* sound, QWidget* pa
     mute_->setToolTip(sound_ ? sound_->unavailableReason() : tr("no sound output"));
   }
   form->addRow(mute_);
+  // Recording: on by default, as FIVRS sessions are data; the participant is a study pseudonym.
+  record_ = new QCheckBox(tr("Record the session (HDF5)"), this);
+  record_->setChecked(true);
+  folder_ = new QLineEdit(QDir(QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation)).filePath("FIVRS recordings"), this);
+  auto* browse = new QPushButton(tr("…"), this);
+  browse->setMaximumWidth(32);
+  auto* folderRow = new QHBoxLayout;
+  folderRow->addWidget(folder_, 1);
+  folderRow->addWidget(browse);
+  participant_ = new QLineEdit("anonymous", this);
+  participant_->setToolTip(tr("A pseudonym (never a patient's or trainee's real name): it is stored in every file"));
+  form->addRow(record_);
+  form->addRow(tr("Folder"), folderRow);
+  form->addRow(tr("Participant"), participant_);
+  connect(browse, &QPushButton::clicked, this, [this] {
+    const QString dir = QFileDialog::getExistingDirectory(this, tr("Recording folder"), folder_->text());
+    if (!dir.isEmpty()) folder_->setText(dir);
+  });
   layout->addLayout(form);
 
   auto* live = new QFormLayout;
@@ -106,6 +128,7 @@ DrillDock::DrillDock(DrillSession* session, DrillSoundPlayer* sound, QWidget* pa
     }
     applyBurr();
     applyParameters();
+    applyRecording();
     QString error;
     if (!session_->start(&error)) QMessageBox::warning(this, tr("Drilling"), error);
   });
@@ -147,6 +170,10 @@ void DrillDock::applyBurr() {
   session_->setBurr(b);
 }
 
+void DrillDock::applyRecording() {
+  session_->setRecording(record_->isChecked() ? folder_->text() : QString(), participant_->text());
+}
+
 void DrillDock::applyParameters() {
   sim::DrillParameters p = session_->parameters();
   p.criticalMarginMm = margin_->value();
@@ -159,6 +186,9 @@ void DrillDock::onActiveChanged(bool active) {
   for (QWidget* w : {static_cast<QWidget*>(drill_), static_cast<QWidget*>(undo_), static_cast<QWidget*>(reset_),
                      static_cast<QWidget*>(save_)})
     w->setEnabled(active);
+  // What a session records is fixed when it starts.
+  for (QWidget* w : {static_cast<QWidget*>(record_), static_cast<QWidget*>(folder_), static_cast<QWidget*>(participant_)})
+    w->setEnabled(!active);
   if (!active) {
     loop_->setText(tr("not running"));
     drill_->setChecked(false);

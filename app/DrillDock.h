@@ -9,6 +9,7 @@ class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
+class QLineEdit;
 class QListWidget;
 class QProgressBar;
 class QPushButton;
@@ -32,6 +33,8 @@ class DrillDock : public QWidget {
   QLabel* removedLabel() const { return removed_; }
   QLabel* warningLabel() const { return warning_; }
   QListWidget* log() const { return log_; }
+  QCheckBox* recordBox() const { return record_; }
+  QLineEdit* recordFolder() const { return folder_; }
 
  signals:
   // The user asked to save the drilled anatomy (the window shows the file dialog).
@@ -42,6 +45,7 @@ class DrillDock : public QWidget {
   void onStateUpdated();
   void applyBurr();
   void applyParameters();
+  void applyRecording();
   void appendLog(const QString& text);
 
   DrillSession* session_;
@@ -54,6 +58,9 @@ class DrillDock : public QWidget {
   QDoubleSpinBox* margin_;
   QCheckBox* fixture_;
   QCheckBox* mute_;
+  QCheckBox* record_;
+  QLineEdit* folder_;
+  QLineEdit* participant_;
   QProgressBar* force_;
   QLabel* forceText_;
   QLabel* removed_;

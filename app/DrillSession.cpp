@@ -7,6 +7,9 @@
 #include "DrillSoundPlayer.h"
 #include "core/Document.h"
 #include "devices/HapticDevice.h"
+#include "io/recording/RecordingMetadata.h"
+#include "io/recording/ReplayCarving.h"
+#include "io/recording/SessionRecorder.h"
 #include "devices/InputMixer.h"
 #include "sim/DrillSimulation.h"
 #include "sim/OccupancyMirror.h"
@@ -53,6 +56,7 @@ bool DrillSession::start(QString* error) {
   sim::ChannelOptions options;
   channel_ = std::make_shared<sim::SimulationChannel>(options);
   sim_->subscribe(channel_);
+  startRecorder();
   warningDistance_.assign(sim_->material().segments().size(), std::numeric_limits<double>::infinity());
   warningText_.clear();
 
@@ -89,11 +93,57 @@ void DrillSession::stop() {
   mixer_->stop();
   drain();
   thread_.reset();
+  if (recorder_) {
+    recorder_->stop();
+    lastFiles_.clear();
+    for (const std::string& f : recorder_->files()) lastFiles_ << QString::fromStdString(f);
+    emit eventLogged(tr("Recorded %1 file(s) in %2").arg(lastFiles_.size()).arg(recordFolder_));
+    recorder_.reset();
+    recordChannel_.reset();
+  }
   if (sound_) sound_->setRunning(false);
   warningText_.clear();
   emit warningChanged(QString());
   emit activeChanged(false);
   emit eventLogged(tr("Drilling session stopped."));
+}
+
+void DrillSession::setRecording(const QString& folder, const QString& participant) {
+  recordFolder_ = folder;
+  participant_ = participant.trimmed().isEmpty() ? QStringLiteral("anonymous") : participant.trimmed();
+}
+
+QStringList DrillSession::recordedFiles() const {
+  if (!recorder_) return lastFiles_;
+  QStringList files;
+  for (const std::string& f : recorder_->files()) files << QString::fromStdString(f);
+  return files;
+}
+
+bool DrillSession::startRecorder() {
+  lastFiles_.clear();
+  if (recordFolder_.isEmpty()) return false;
+  sim::ChannelOptions options;
+  options.occupancy = false;  // the recorder keeps removals, not fractional occupancy
+  recordChannel_ = std::make_shared<sim::SimulationChannel>(options);
+  sim_->subscribe(recordChannel_);
+  recording::RecorderOptions ro;
+  ro.folder = recordFolder_.toStdString();
+  ro.initialBurr = sim_->state().burrSpec;
+  // Called on the recorder thread: hand the message to the GUI thread.
+  ro.onError = [this](const std::string& e) {
+    const QString message = tr("Recording stopped: %1 (drilling goes on)").arg(QString::fromStdString(e));
+    QMetaObject::invokeMethod(this, [this, message] {
+      emit recordingError(message);
+      emit eventLogged(message);
+    }, Qt::QueuedConnection);
+  };
+  recorder_ = std::make_unique<recording::SessionRecorder>(
+      ro, recording::RecordingMetadata::fromDataset(*dataset_, recording::anatomySha256(*dataset_), participant_.toStdString()),
+      *recordChannel_);
+  const bool ok = recorder_->start();
+  if (ok) emit eventLogged(tr("Recording to %1 as '%2'").arg(recordFolder_, participant_));
+  return ok;
 }
 
 void DrillSession::placeGoalAboveAnatomy() {

@@ -5,6 +5,7 @@
 // removed volume, warnings and the drill sound.
 #include <QObject>
 #include <QString>
+#include <QStringList>
 #include <QTimer>
 #include <atomic>
 #include <memory>
@@ -24,6 +25,7 @@ namespace devices {
 class HapticDevice;
 class InputMixer;
 }
+namespace recording { class SessionRecorder; }
 namespace sim {
 class DrillSimulation;
 class SimulationChannel;
@@ -49,6 +51,13 @@ class DrillSession : public QObject {
   // The haptic device that renders the force (null: none). The haptic thread sends it every
   // tick's force; its limits cap the simulation's force and stiffness.
   void setHapticDevice(devices::HapticDevice* device);
+
+  // Record the next sessions to `folder` (HDF5, INTERFACES.md), under a pseudonym. Takes effect
+  // at start(); an empty folder turns recording off.
+  void setRecording(const QString& folder, const QString& participant);
+  QString recordingFolder() const { return recordFolder_; }
+  // Files the running (or last) session wrote.
+  QStringList recordedFiles() const;
 
   // Commands, queued to the haptic thread.
   void setBurr(const sim::Burr& burr);
@@ -76,6 +85,8 @@ class DrillSession : public QObject {
   void stateUpdated();
   void warningChanged(const QString& text);
   void eventLogged(const QString& text);
+  // The recording failed (disk full, folder not writable): drilling goes on without it.
+  void recordingError(const QString& message);
 
  private:
   void handleEvent(const sim::SimEvent& e);
@@ -86,6 +97,11 @@ class DrillSession : public QObject {
   std::unique_ptr<sim::DrillSimulation> sim_;
   std::unique_ptr<sim::SimulationThread> thread_;
   std::shared_ptr<sim::SimulationChannel> channel_;
+  std::shared_ptr<sim::SimulationChannel> recordChannel_;
+  std::unique_ptr<recording::SessionRecorder> recorder_;
+  QString recordFolder_, participant_ = QStringLiteral("anonymous");
+  QStringList lastFiles_;
+  bool startRecorder();
   sim::LatestValue<sim::DrillInput> input_;
   devices::InputMixer* mixer_ = nullptr;
   DrillSoundPlayer* sound_ = nullptr;

@@ -16,6 +16,7 @@
 #include "devices/SimulatedHapticDevice.h"
 #include "io/DataSource.h"
 #include "io/DatasetWriter.h"
+#include "io/recording/SessionReader.h"
 #include "support/GuiTestMain.h"
 #include "widgets/View3DWidget.h"
 
@@ -33,6 +34,8 @@ class TestDrillSession : public QObject {
     window.document()->addDataset(block);
     DrillSession* session = window.drillSession();
     QSignalSpy carved(window.document(), &Document::voxelsChanged);
+    QTemporaryDir recordings;
+    session->setRecording(recordings.path(), "trainee-07");
     QString error;
     QVERIFY2(session->start(&error), qPrintable(error));
     QVERIFY(block->occupancy);
@@ -87,6 +90,13 @@ class TestDrillSession : public QObject {
     session->stop();
     QVERIFY(!session->active());
     QVERIFY(!window.view3D()->drillVisible());
+
+    // The session was recorded: its removals are the voxels the views lost.
+    QVERIFY(!session->recordedFiles().isEmpty());
+    const recording::Recording rec = recording::readRecording(recordings.path().toStdString());
+    QCOMPARE(rec.meta.participant, std::string("trainee-07"));
+    QCOMPARE(rec.removals.size(), cut);
+    QVERIFY(!rec.drillPoses.empty());
   }
 
   void theHapticDeviceFeelsTheWallAndItsLossStopsTheDrill() {
