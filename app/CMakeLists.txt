@@ -1,10 +1,12 @@
 # The fronts: thin mains on the shared libraries.
-add_executable(fivrs-cli cli/main.cpp cli/RenderCommand.cpp cli/DrillCommand.cpp cli/ReplayCommand.cpp)
+add_executable(fivrs-cli cli/main.cpp cli/RenderCommand.cpp cli/DrillCommand.cpp cli/ReplayCommand.cpp cli/MetricsCommand.cpp)
 target_link_libraries(fivrs-cli PRIVATE fivrs_io fivrs_sim fivrs_io_replay nlohmann_json::nlohmann_json)
 target_link_libraries(fivrs-cli PRIVATE fivrs_vtk)
 
 # The drill sound plays through Qt Multimedia (PulseAudio on Linux); no device is fine at run time.
 find_package(Qt6 6.4 REQUIRED COMPONENTS Multimedia)
+# The Metrics dock's plots.
+find_package(Qt6 6.4 REQUIRED COMPONENTS Charts)
 
 # The main window is a library so tests drive it without starting the executable.
 add_library(fivrs_app STATIC
@@ -15,8 +17,10 @@ add_library(fivrs_app STATIC
   DrillSoundPlayer.cpp DrillSoundPlayer.h
   DrillSession.cpp DrillSession.h
   DrillDock.cpp DrillDock.h
-  MainWindowDrilling.cpp)
+  MainWindowDrilling.cpp
+  MetricsDock.cpp MetricsDock.h MetricsCharts.cpp MetricsCharts.h)
 target_link_libraries(fivrs_app PUBLIC fivrs_io fivrs_widgets fivrs_sim fivrs_devices fivrs_io_replay Qt6::Multimedia)
+target_link_libraries(fivrs_app PUBLIC Qt6::Charts)
 target_compile_definitions(fivrs_app PRIVATE
   FIVRS_VERSION="${PROJECT_VERSION}"
   FIVRS_ITK_VERSION="${ITK_VERSION}"

@@ -93,9 +93,10 @@ void MainWindow::buildDocks() {
   QDockWidget* dData = makeDock(this, tr("Data"), "dock-data", data_);
   QDockWidget* dDicom = makeDock(this, tr("DICOM browser"), "dock-dicom", dicom_);
   QDockWidget* dRender = makeDock(this, tr("Rendering"), "dock-rendering", new RenderingPanel(view3D_, this));
-  const auto [drillPanel, devicesPanel] = buildDrilling();
-  QDockWidget* dDrill = makeDock(this, tr("Drill"), "dock-drill", drillPanel);
-  QDockWidget* dDevices = makeDock(this, tr("Devices"), "dock-devices", devicesPanel);
+  const DrillingPanels drilling = buildDrilling();
+  QDockWidget* dDrill = makeDock(this, tr("Drill"), "dock-drill", drilling.drill);
+  QDockWidget* dDevices = makeDock(this, tr("Devices"), "dock-devices", drilling.devices);
+  QDockWidget* dMetrics = makeDock(this, tr("Metrics"), "dock-metrics", drilling.metrics);
 
   // Slicer's "four-up": 3D top left, axial top right, coronal bottom left, sagittal bottom
   // right; panels on the left.
@@ -111,6 +112,10 @@ void MainWindow::buildDocks() {
   addDockWidget(Qt::LeftDockWidgetArea, dDevices);
   tabifyDockWidget(dData, dDevices);
   dData->raise();
+  // Metrics are read beside the 3D view, not in the narrow panel column.
+  addDockWidget(Qt::RightDockWidgetArea, dMetrics);
+  tabifyDockWidget(d3, dMetrics);
+  d3->raise();
   dSeg->raise();
   addDockWidget(Qt::RightDockWidgetArea, d3);
   splitDockWidget(d3, dAx, Qt::Horizontal);
@@ -150,6 +155,13 @@ void MainWindow::buildMenus() {
   });
   file->addSeparator();
   file->addAction(tr("Save segmentation &as..."), QKeySequence::SaveAs, this, &MainWindow::saveSegmentationWithDialog);
+  file->addAction(tr("Add recording to &metrics..."), this, [this] {
+    const QString path = QFileDialog::getOpenFileName(this, tr("Recording"), QString(), tr("FIVRS recording (*.h5)"));
+    if (path.isEmpty()) return;
+    QString error;
+    if (!addRecordingToMetrics(path, &error)) QMessageBox::warning(this, tr("Metrics"), error);
+    else if (QDockWidget* d = dock("dock-metrics")) { d->show(); d->raise(); }
+  });
   file->addSeparator();
   file->addAction(tr("Save &screenshot..."), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S), this,
                   &MainWindow::saveScreenshotWithDialog);

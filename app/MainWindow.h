@@ -21,6 +21,7 @@ class BackgroundLoader;
 class DicomBrowserDock;
 class DrillSession;
 class DrillSoundPlayer;
+class MetricsDock;
 struct LoadResult;
 namespace devices {
 class DeviceMonitor;
@@ -67,8 +68,15 @@ class MainWindow : public QMainWindow {
   void buildDocks();
   // The drilling session, its sound, the keyboard as a device and the Drill dock's content
   // (MainWindowDrilling.cpp).
-  // Returns the Drill dock's and the Devices dock's content.
-  std::pair<QWidget*, QWidget*> buildDrilling();
+  // The content of the docks drilling brings: Drill, Devices, Metrics.
+  struct DrillingPanels {
+    QWidget* drill;
+    QWidget* devices;
+    QWidget* metrics;
+  };
+  DrillingPanels buildDrilling();
+  // Reads a recording and adds its skill metrics to the Metrics dock; false with *error.
+  bool addRecordingToMetrics(const QString& path, QString* error);
   void showDrillState();
   void saveDrilledWithDialog();
   void applyDefaultDockSizes();
@@ -92,6 +100,7 @@ class MainWindow : public QMainWindow {
   DicomBrowserDock* dicom_ = nullptr;
   DrillSession* drillSession_ = nullptr;
   DrillSoundPlayer* sound_ = nullptr;
+  MetricsDock* metrics_ = nullptr;
   devices::KeyboardMouseDevice* keyboard_ = nullptr;
   devices::DevicesModel* devicesModel_ = nullptr;
   devices::DeviceMonitor* deviceMonitor_ = nullptr;

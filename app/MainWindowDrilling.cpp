@@ -13,6 +13,9 @@
 #include "core/Document.h"
 #include "DrillSession.h"
 #include "DrillSoundPlayer.h"
+#include "MetricsDock.h"
+#include "io/recording/RecordingMetrics.h"
+#include "io/recording/SessionReader.h"
 #include "MainWindow.h"
 #include "devices/DeviceMonitor.h"
 #include "devices/DevicesModel.h"
@@ -21,6 +24,7 @@
 #include "devices/KeyboardMouseDevice.h"
 #include "io/DatasetWriter.h"
 #include "widgets/DevicesPanel.h"
+#include "widgets/SliceView.h"
 #include "widgets/View3DWidget.h"
 #include "widgets/VtkBridgeWidget.h"
 
@@ -60,7 +64,7 @@ sim::Quat cameraFrame(vtkCamera* camera) {
 }
 }  // namespace
 
-std::pair<QWidget*, QWidget*> MainWindow::buildDrilling() {
+MainWindow::DrillingPanels MainWindow::buildDrilling() {
   sound_ = new DrillSoundPlayer({}, this);
   drillSession_ = new DrillSession(document_.get(), this);
   drillSession_->setSound(sound_);
@@ -89,6 +93,7 @@ std::pair<QWidget*, QWidget*> MainWindow::buildDrilling() {
   connect(drillSession_, &DrillSession::stateUpdated, this, &MainWindow::showDrillState);
   connect(drillSession_, &DrillSession::warningChanged, this, [this](const QString& text) {
     view3D_->setOverlayText(text);
+    for (SliceView* v : slices_) v->setOverlayText(text);
     if (!text.isEmpty()) statusBar()->showMessage(text, 3000);
   });
   connect(drillSession_, &DrillSession::activeChanged, this, [this](bool active) {
@@ -99,6 +104,7 @@ std::pair<QWidget*, QWidget*> MainWindow::buildDrilling() {
     } else {
       view3D_->hideDrill();
       view3D_->setOverlayText(QString());
+      for (SliceView* v : slices_) v->setOverlayText(QString());
     }
   });
   // Not a modal box: the trainee's hands are on the devices. The 3D view says it where they look.
@@ -110,7 +116,28 @@ std::pair<QWidget*, QWidget*> MainWindow::buildDrilling() {
       if (view3D_->overlayText() == text) view3D_->setOverlayText(drillSession_->warningText());
     });
   });
-  return {dock, devicesPanel};
+  // Each recorded session lands in the Metrics dock when it ends; older ones are added from it.
+  metrics_ = new MetricsDock(this);
+  connect(drillSession_, &DrillSession::activeChanged, this, [this](bool active) {
+    if (active || drillSession_->recordedFiles().isEmpty()) return;
+    QString error;
+    if (!addRecordingToMetrics(drillSession_->recordedFiles().front(), &error))
+      statusBar()->showMessage(tr("Metrics: %1").arg(error), 8000);
+  });
+  return {dock, devicesPanel, metrics_};
+}
+
+bool MainWindow::addRecordingToMetrics(const QString& path, QString* error) {
+  try {
+    const recording::Recording rec = recording::readRecording(path.toStdString());
+    const sim::MetricsInput input = recording::metricsInput(rec);
+    const QString label = QString::fromStdString(rec.meta.participant + " " + rec.meta.sessionId);
+    metrics_->addSession(label, sim::computeSessionMetrics(input), input);
+    return true;
+  } catch (const std::exception& e) {
+    if (error) *error = QString::fromUtf8(e.what());
+    return false;
+  }
 }
 
 void MainWindow::showDrillState() {

@@ -4,5 +4,6 @@ add_library(fivrs_sim STATIC
   Burr.cpp Pose.cpp SimulationOutput.cpp SimulationChannel.cpp SimulationPublisher.cpp
   MaterialGrid.cpp SphereShell.cpp BurrContact.cpp ShaftCollision.cpp CriticalProximity.cpp
   StrokeHistory.cpp DrillSimulation.cpp SimulationThread.cpp Scenario.cpp ScenarioRunner.cpp OccupancyMirror.cpp
-  DrillSoundSynth.cpp)
+  DrillSoundSynth.cpp
+  SessionMetrics.cpp MotionAnalysis.cpp MetricsExport.cpp)
 target_link_libraries(fivrs_sim PUBLIC fivrs_core Threads::Threads PRIVATE nlohmann_json::nlohmann_json)

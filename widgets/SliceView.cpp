@@ -112,6 +112,16 @@ class SliceCanvas : public QWidget {
     Index3 probe;
     const QString text = hovering_ && voxelAt(hoverPos_, &probe) ? view_->readout(probe) : view_->readout(ijk);
     p.drawText(rect().adjusted(6, 0, -6, -18), Qt::AlignLeft | Qt::AlignBottom, text);
+    if (!view_->overlayText_.isEmpty()) {
+      // A drilling warning, where the trainee is looking.
+      font.setBold(true);
+      p.setFont(font);
+      const QRect box = p.fontMetrics().boundingRect(view_->overlayText_).adjusted(-8, -4, 8, 4);
+      const QRect at(QPoint((width() - box.width()) / 2, 22), box.size());
+      p.fillRect(at, QColor(192, 57, 43, 220));
+      p.setPen(Qt::white);
+      p.drawText(at, Qt::AlignCenter, view_->overlayText_);
+    }
   }
 
   void mousePressEvent(QMouseEvent* e) override {
@@ -250,6 +260,12 @@ int SliceView::sliceIndex() const {
   if (!d) return -1;
   const Vec3 f = d->geometry().physicalToIndex(document_->crosshair.get());
   return std::clamp(static_cast<int>(std::lround(f[axes_.normal])), 0, sliceCount() - 1);
+}
+
+void SliceView::setOverlayText(const QString& text) {
+  if (text == overlayText_) return;
+  overlayText_ = text;
+  canvas_->update();
 }
 
 void SliceView::setSliceIndex(int slice) {

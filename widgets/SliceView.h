@@ -28,6 +28,9 @@ class SliceView : public QWidget {
   int sliceCount() const;
   const SliceAxes& axes() const { return axes_; }
   void setSliceIndex(int slice);  // moves the crosshair along the view normal
+  // A line of text across the top of the slice (critical-structure warnings); empty hides it.
+  void setOverlayText(const QString& text);
+  QString overlayText() const { return overlayText_; }
 
   // The slice pixels as last rendered (for tests and benchmarks).
   const SliceImage& sliceImage() const { return image_; }
@@ -48,6 +51,7 @@ class SliceView : public QWidget {
   SliceAxes axes_;
   SliceImage image_;
   int renderedSlice_ = -1;
+  QString overlayText_;
   QSlider* slider_ = nullptr;
   QLabel* title_ = nullptr;
   SliceCanvas* canvas_ = nullptr;

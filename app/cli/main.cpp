@@ -11,6 +11,7 @@
 #include "io/DatasetWriter.h"
 #include "io/InfoJson.h"
 #include "DrillCommand.h"
+#include "MetricsCommand.h"
 #include "ReplayCommand.h"
 #include "RenderCommand.h"
 
@@ -25,6 +26,7 @@ constexpr const char* kUsage =
     "                                      run a scripted drilling session and record it\n"
     "  replay REC --out F.seg.nrrd [--anatomy PATH] [--until S]\n"
     "                                      apply a recording's removals to its anatomy\n"
+    "  metrics REC [--json | --csv]        skill metrics of a recording\n"
     "PATH: a DICOM file or folder, .nrrd/.nhdr, .seg.nrrd, .nii/.nii.gz, an ADF .yaml,\n"
     "      or demo:temporal-bone[?spacing=MM]\n";
 
@@ -99,6 +101,7 @@ int main(int argc, char** argv) {
     if (command == "render") return runRender(args);
     if (command == "drill") return runDrill(args);
     if (command == "replay") return runReplay(args);
+    if (command == "metrics") return runMetrics(args);
     return fail("unknown command '" + command + "'; see fivrs-cli --help");
   } catch (const std::bad_alloc&) {
     return fail("out of memory while running '" + command + "'; close other programs or use a smaller data set");

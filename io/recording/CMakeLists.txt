@@ -29,5 +29,5 @@ find_package(Threads REQUIRED)
 target_link_libraries(fivrs_io_recording PUBLIC fivrs_sim fivrs_core Qt6::Core Threads::Threads)
 
 # Replaying a recording onto its anatomy needs the readers of every format (fivrs_io).
-add_library(fivrs_io_replay STATIC ReplayCarving.cpp ReplayCarving.h)
+add_library(fivrs_io_replay STATIC ReplayCarving.cpp ReplayCarving.h RecordingMetrics.cpp RecordingMetrics.h)
 target_link_libraries(fivrs_io_replay PUBLIC fivrs_io_recording fivrs_io)

@@ -5,6 +5,8 @@ fivrs_add_test(test_drill_session SOURCES test_drill_session.cpp LIBS fivrs_app 
 # fivrs-cli drill / replay / render --carve, in-process (the commands' sources, the CLI's libraries).
 fivrs_add_test(test_cli_drill
   SOURCES test_cli_drill.cpp ${FIVRS_SOURCE_DIR}/app/cli/DrillCommand.cpp ${FIVRS_SOURCE_DIR}/app/cli/ReplayCommand.cpp
+          ${FIVRS_SOURCE_DIR}/app/cli/MetricsCommand.cpp
           ${FIVRS_SOURCE_DIR}/app/cli/RenderCommand.cpp
   LIBS fivrs_vtk fivrs_io fivrs_sim fivrs_io_replay nlohmann_json::nlohmann_json GUI)
 target_include_directories(test_cli_drill PRIVATE ${FIVRS_SOURCE_DIR}/app/cli)
+fivrs_add_test(test_metrics_dock SOURCES test_metrics_dock.cpp LIBS fivrs_app GUI)

@@ -13,6 +13,7 @@
 
 #include "DrillCommand.h"
 #include "ImageCompare.h"
+#include "MetricsCommand.h"
 #include "RenderCommand.h"
 #include "ReplayCommand.h"
 #include "io/DataSource.h"
@@ -96,6 +97,23 @@ class TestCliDrill : public QObject {
     // Half way through the stroke less is gone than at the end.
     QCOMPARE(capture([&] { return runReplay({path("rec"), "--out", path("half.seg.nrrd"), "--until", "1.5"}); }).rc, 0);
     QVERIFY(sha(path("half.seg.nrrd")) != sha(path("replay.seg.nrrd")));
+  }
+
+  void metricsDescribeTheRecordedStroke() {
+    const Run m = capture([&] { return runMetrics({path("rec"), "--json"}); });
+    QVERIFY2(m.rc == 0, m.err.c_str());
+    const nlohmann::json j = nlohmann::json::parse(m.out);
+    // The scripted device path: 7 mm in, 7 mm back out.
+    QVERIFY2(std::abs(j["path_length_mm"].get<double>() - 14.0) < 0.01, m.out.c_str());
+    QVERIFY(std::abs(j["procedure_time_s"].get<double>() - 4.5) < 0.01);
+    QVERIFY(j["drilling_time_s"].get<double>() > 1.0 && j["drilling_time_s"].get<double>() < 4.0);
+    QVERIFY(j["stroke_count"].get<int>() >= 1);
+    QVERIFY(j["max_force_n"].get<double>() > 0);
+    QVERIFY(j["removed"].contains("Bone"));
+    QVERIFY(j.contains("burr_time_fractions"));
+    const Run csv = capture([&] { return runMetrics({path("rec"), "--csv"}); });
+    QCOMPARE(csv.rc, 0);
+    QVERIFY(QString::fromStdString(csv.out).contains("path_length_mm"));
   }
 
   void renderCarvesTheRecordedRemovals() {

@@ -10,6 +10,7 @@
 #include "../sim/DrillFixtures.h"
 #include "app/DrillDock.h"
 #include "app/DrillSession.h"
+#include "app/MetricsDock.h"
 #include "app/MainWindow.h"
 #include "core/Document.h"
 #include "devices/InputMixer.h"
@@ -18,6 +19,7 @@
 #include "io/DatasetWriter.h"
 #include "io/recording/SessionReader.h"
 #include "support/GuiTestMain.h"
+#include "widgets/SliceView.h"
 #include "widgets/View3DWidget.h"
 
 using namespace fivrs;
@@ -60,6 +62,7 @@ class TestDrillSession : public QObject {
     QTRY_VERIFY_WITH_TIMEOUT(!session->warningText().isEmpty(), 5000);
     QVERIFY(session->warningText().contains("Facial nerve"));
     QCOMPARE(window.view3D()->overlayText(), session->warningText());
+    QCOMPARE(window.sliceView(SliceOrientation::Coronal)->overlayText(), session->warningText());
     auto* dock = window.findChild<DrillDock*>();
     QVERIFY(dock);
     QVERIFY(dock->warningLabel()->isVisibleTo(dock));
@@ -97,6 +100,8 @@ class TestDrillSession : public QObject {
     QCOMPARE(rec.meta.participant, std::string("trainee-07"));
     QCOMPARE(rec.removals.size(), cut);
     QVERIFY(!rec.drillPoses.empty());
+    // ...and its metrics are in the Metrics dock.
+    QCOMPARE(window.findChild<MetricsDock*>()->sessionCount(), 1);
   }
 
   void theHapticDeviceFeelsTheWallAndItsLossStopsTheDrill() {

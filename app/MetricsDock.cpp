@@ -1,0 +1,262 @@
+#include "MetricsDock.h"
+
+#include <QChart>
+#include <QChartView>
+#include <QEvent>
+#include <QFileDialog>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QListWidget>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QSaveFile>
+#include <QSplitter>
+#include <QTabWidget>
+#include <QTableWidget>
+#include <QVBoxLayout>
+#include <cmath>
+#include <functional>
+
+namespace fivrs {
+
+namespace {
+
+QString fixed(double v, int decimals) {
+  return std::isfinite(v) ? QString::number(v, 'f', decimals) : QStringLiteral("–");
+}
+
+QChartView* makeChartView(QWidget* parent) {
+  auto* view = new QChartView(new QChart, parent);
+  view->setRenderHint(QPainter::Antialiasing);
+  view->setMinimumHeight(180);
+  return view;
+}
+
+QTableWidget* makeTable(QWidget* parent) {
+  auto* table = new QTableWidget(parent);
+  table->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  table->setSelectionBehavior(QAbstractItemView::SelectRows);
+  table->verticalHeader()->setDefaultSectionSize(table->fontMetrics().height() + 6);
+  table->horizontalHeader()->setStretchLastSection(true);
+  return table;
+}
+
+bool writeFile(const QString& path, const std::string& text, QString* error) {
+  QSaveFile file(path);  // all or nothing: a failed export never leaves half a file
+  if (file.open(QIODevice::WriteOnly) &&
+      file.write(text.data(), qint64(text.size())) == qint64(text.size()) && file.commit())
+    return true;
+  if (error) *error = QObject::tr("Cannot write %1: %2").arg(path, file.errorString());
+  return false;
+}
+
+// One summary row: its title and how to read it off a session.
+struct SummaryRow {
+  QString title;
+  std::function<QString(const sim::SessionMetrics&)> value;
+};
+
+std::vector<SummaryRow> summaryRows(const std::vector<MetricsSession>& sessions) {
+  using M = sim::SessionMetrics;
+  std::vector<SummaryRow> rows{
+      {QObject::tr("Procedure time (s)"), [](const M& m) { return fixed(m.procedureTimeS, 1); }},
+      {QObject::tr("Drilling time (s)"), [](const M& m) { return fixed(m.drillingTimeS, 1); }},
+      {QObject::tr("Path length (mm)"), [](const M& m) { return fixed(m.pathLengthMm, 1); }},
+      {QObject::tr("Mean velocity (mm/s)"), [](const M& m) { return fixed(m.meanVelocityMmS, 2); }},
+      {QObject::tr("Mean acceleration (mm/s²)"), [](const M& m) { return fixed(m.meanAccelerationMmS2, 1); }},
+      {QObject::tr("Mean jerk (mm/s³)"), [](const M& m) { return fixed(m.meanJerkMmS3, 0); }},
+      {QObject::tr("Strokes"), [](const M& m) { return QString::number(m.strokeCount()); }},
+      {QObject::tr("Mean force (N)"), [](const M& m) { return fixed(m.meanForceN, 2); }},
+      {QObject::tr("Max force (N)"), [](const M& m) { return fixed(m.maxForceN, 2); }},
+      {QObject::tr("Removed (mm³)"), [](const M& m) { return fixed(m.removedVolumeMm3, 1); }},
+      {QObject::tr("Critical violations (voxels)"), [](const M& m) { return QString::number(m.criticalViolations); }},
+      {QObject::tr("Warnings"), [](const M& m) { return QString::number(m.warnings); }}};
+  // Segments and burrs: the union over the sessions, so every column lines up.
+  QStringList segments, burrs;
+  for (const auto& s : sessions) {
+    for (const auto& r : s.metrics.removed)
+      if (r.voxels != 0 && !segments.contains(QString::fromStdString(r.name)))
+        segments.append(QString::fromStdString(r.name));
+    for (const auto& b : s.metrics.burrTimeFractions)
+      if (!burrs.contains(QString::fromStdString(b.first))) burrs.append(QString::fromStdString(b.first));
+  }
+  for (const QString& name : segments)
+    rows.push_back({QObject::tr("Removed: %1 (mm³)").arg(name), [name](const M& m) {
+                      for (const auto& r : m.removed)
+                        if (QString::fromStdString(r.name) == name) return fixed(r.volumeMm3, 2);
+                      return fixed(0, 2);
+                    }});
+  for (const QString& label : burrs)
+    rows.push_back({QObject::tr("Burr %1 (%)").arg(label), [label](const M& m) {
+                      for (const auto& b : m.burrTimeFractions)
+                        if (QString::fromStdString(b.first) == label) return fixed(100 * b.second, 0);
+                      return fixed(0, 0);
+                    }});
+  return rows;
+}
+
+}  // namespace
+
+MetricsDock::MetricsDock(QWidget* parent) : QWidget(parent) {
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(4, 4, 4, 4);
+
+  auto* top = new QHBoxLayout;
+  list_ = new QListWidget(this);
+  list_->setToolTip(tr("Sessions shown side by side; the selected one's strokes are listed"));
+  list_->setMaximumHeight(list_->fontMetrics().height() * 5);
+  top->addWidget(list_, 1);
+  auto* buttons = new QVBoxLayout;
+  exportCsv_ = new QPushButton(tr("Export CSV…"), this);
+  exportCsv_->setToolTip(tr("Summary (one column per session) and every stroke, for a spreadsheet or R"));
+  exportJson_ = new QPushButton(tr("Export JSON…"), this);
+  exportJson_->setToolTip(tr("Every session's metrics as fivrs-cli metrics --json prints them"));
+  clear_ = new QPushButton(tr("Clear"), this);
+  buttons->addWidget(exportCsv_);
+  buttons->addWidget(exportJson_);
+  buttons->addWidget(clear_);
+  buttons->addStretch();
+  top->addLayout(buttons);
+  layout->addLayout(top);
+
+  tabs_ = new QTabWidget(this);
+  summary_ = makeTable(this);
+  tabs_->addTab(summary_, tr("Summary"));
+  auto* time = new QSplitter(Qt::Vertical, this);
+  force_ = makeChartView(time);
+  speed_ = makeChartView(time);
+  time->addWidget(force_);
+  time->addWidget(speed_);
+  tabs_->addTab(time, tr("Force && speed"));
+  removal_ = makeChartView(this);
+  tabs_->addTab(removal_, tr("Removal"));
+  strokes_ = makeTable(this);
+  strokes_->setColumnCount(10);
+  strokes_->setHorizontalHeaderLabels({tr("Start (s)"), tr("Duration (s)"), tr("Length (mm)"),
+                                       tr("Velocity (mm/s)"), tr("Accel. (mm/s²)"), tr("Jerk (mm/s³)"),
+                                       tr("Curvature (1/mm)"), tr("Force (N)"), tr("Force-axis (°)"),
+                                       tr("Voxels")});
+  tabs_->addTab(strokes_, tr("Strokes"));
+  layout->addWidget(tabs_, 1);
+
+  connect(list_, &QListWidget::currentRowChanged, this, &MetricsDock::showStrokes);
+  connect(exportCsv_, &QPushButton::clicked, this, [this] { chooseAndExport(false); });
+  connect(exportJson_, &QPushButton::clicked, this, [this] { chooseAndExport(true); });
+  connect(clear_, &QPushButton::clicked, this, &MetricsDock::clear);
+  applyThemes();
+  rebuild();
+}
+
+QChart* MetricsDock::forceChart() const { return force_->chart(); }
+QChart* MetricsDock::speedChart() const { return speed_->chart(); }
+QChart* MetricsDock::removalChart() const { return removal_->chart(); }
+
+void MetricsDock::addSession(const QString& label, const sim::SessionMetrics& metrics,
+                             const sim::MetricsInput& input) {
+  sessions_.push_back(metrics_charts::makeSession(label, metrics, input,
+                                                  metrics_charts::sessionColour(sessionCount())));
+  auto* item = new QListWidgetItem(label, list_);
+  QPixmap swatch(12, 12);
+  swatch.fill(sessions_.back().colour);
+  item->setIcon(QIcon(swatch));
+  rebuild();
+  list_->setCurrentRow(sessionCount() - 1);
+}
+
+void MetricsDock::clear() {
+  sessions_.clear();
+  list_->clear();
+  rebuild();
+  showStrokes(-1);
+}
+
+void MetricsDock::rebuild() {
+  metrics_charts::fillTimeChart(forceChart(), sessions_, metrics_charts::TimeSeries::Force);
+  metrics_charts::fillTimeChart(speedChart(), sessions_, metrics_charts::TimeSeries::Speed);
+  metrics_charts::fillRemovalChart(removalChart(), sessions_);
+  fillSummary();
+  exportCsv_->setEnabled(!sessions_.empty());
+  exportJson_->setEnabled(!sessions_.empty());
+  clear_->setEnabled(!sessions_.empty());
+}
+
+void MetricsDock::fillSummary() {
+  const auto rows = summaryRows(sessions_);
+  summary_->clear();
+  summary_->setRowCount(int(rows.size()));
+  summary_->setColumnCount(int(sessions_.size()));
+  QStringList titles, labels;
+  for (const auto& r : rows) titles.append(r.title);
+  for (const auto& s : sessions_) labels.append(s.label);
+  summary_->setVerticalHeaderLabels(titles);
+  summary_->setHorizontalHeaderLabels(labels);
+  for (int c = 0; c < int(sessions_.size()); ++c) {
+    summary_->horizontalHeaderItem(c)->setForeground(sessions_[std::size_t(c)].colour);
+    for (int r = 0; r < int(rows.size()); ++r) {
+      auto* item = new QTableWidgetItem(rows[std::size_t(r)].value(sessions_[std::size_t(c)].metrics));
+      item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+      summary_->setItem(r, c, item);
+    }
+  }
+}
+
+void MetricsDock::showStrokes(int row) {
+  strokes_->setRowCount(0);
+  if (row < 0 || row >= sessionCount()) return;
+  const auto& strokes = sessions_[std::size_t(row)].metrics.strokes;
+  strokes_->setRowCount(int(strokes.size()));
+  for (int r = 0; r < int(strokes.size()); ++r) {
+    const auto& s = strokes[std::size_t(r)];
+    const QString cells[] = {fixed(s.startS, 2),          fixed(s.durationS(), 2),
+                             fixed(s.pathLengthMm, 1),    fixed(s.meanVelocityMmS, 1),
+                             fixed(s.meanAccelerationMmS2, 0), fixed(s.meanJerkMmS3, 0),
+                             fixed(s.meanCurvaturePerMm, 3), fixed(s.meanForceN, 2),
+                             fixed(s.meanForceAxisAngleDeg, 0), QString::number(s.voxelsRemoved)};
+    for (int c = 0; c < 10; ++c) {
+      auto* item = new QTableWidgetItem(cells[c]);
+      item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+      strokes_->setItem(r, c, item);
+    }
+  }
+  strokes_->resizeColumnsToContents();
+}
+
+std::vector<sim::LabelledMetrics> MetricsDock::labelled() const {
+  std::vector<sim::LabelledMetrics> out;
+  for (const auto& s : sessions_) out.push_back({s.label.toStdString(), &s.metrics});
+  return out;
+}
+
+bool MetricsDock::exportCsv(const QString& path, QString* error) const {
+  return writeFile(path, sim::comparisonCsv(labelled()), error);
+}
+
+bool MetricsDock::exportJson(const QString& path, QString* error) const {
+  return writeFile(path, sim::comparisonJson(labelled()) + "\n", error);
+}
+
+void MetricsDock::chooseAndExport(bool json) {
+  const QString path = QFileDialog::getSaveFileName(
+      this, json ? tr("Export metrics as JSON") : tr("Export metrics as CSV"),
+      json ? QStringLiteral("metrics.json") : QStringLiteral("metrics.csv"),
+      json ? tr("JSON (*.json)") : tr("CSV (*.csv)"));
+  if (path.isEmpty()) return;
+  QString error;
+  if (!(json ? exportJson(path, &error) : exportCsv(path, &error)))
+    QMessageBox::warning(this, tr("Export metrics"), error);
+}
+
+void MetricsDock::applyThemes() {
+  const bool dark = palette().color(QPalette::Window).lightness() < 128;
+  for (QChart* chart : {forceChart(), speedChart(), removalChart()}) metrics_charts::applyTheme(chart, dark);
+}
+
+void MetricsDock::changeEvent(QEvent* event) {
+  QWidget::changeEvent(event);
+  if (event->type() == QEvent::PaletteChange) {
+    applyThemes();  // a theme resets the series' colours: draw them again
+    rebuild();
+  }
+}
+
+}  // namespace fivrs

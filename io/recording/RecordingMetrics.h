@@ -1,0 +1,11 @@
+#pragma once
+// A recording as the skill metrics see it (sim/SessionMetrics.h): `fivrs-cli metrics` and the
+// Metrics dock both build their input here, so both report the same numbers.
+#include "Recording.h"
+#include "sim/SessionMetrics.h"
+
+namespace fivrs::recording {
+
+sim::MetricsInput metricsInput(const Recording& recording);
+
+}  // namespace fivrs::recording
