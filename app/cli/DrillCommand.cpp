@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "CliFail.h"
 #include "io/DataSource.h"
 #include "io/DatasetWriter.h"
 #include "io/recording/RecordingMetadata.h"
@@ -22,10 +23,7 @@ const char* const kDrillUsage =
 
 namespace {
 
-int fail(const std::string& message) {
-  std::cerr << "error: " << message << "\n";
-  return 2;
-}
+using fivrs::cli::fail;
 
 struct DrillOptions {
   std::string path, scenario, out, saveResult, participant = "anonymous";

@@ -3,18 +3,14 @@
 #include <cmath>
 #include <iostream>
 
+#include "CliFail.h"
 #include "io/recording/RecordingMetrics.h"
 #include "io/recording/SessionReader.h"
 
 const char* const kMetricsUsage =
     "  metrics REC [--json | --csv]        skill metrics of a recording (times, path, strokes, force...)\n";
 
-namespace {
-int fail(const std::string& message) {
-  std::cerr << "error: " << message << "\n";
-  return 2;
-}
-}  // namespace
+using fivrs::cli::fail;
 
 int runMetrics(const std::vector<std::string>& args) {
   std::string rec;

@@ -7,6 +7,7 @@
 #include <vtkCamera.h>
 #include <vtkRenderer.h>
 
+#include "CliFail.h"
 #include "io/DataSource.h"
 #include "io/recording/ReplayCarving.h"
 #include "io/recording/SessionReader.h"
@@ -23,10 +24,7 @@ const char* const kRenderUsage =
 
 namespace {
 
-int fail(const std::string& message) {
-  std::cerr << "error: " << message << "\n";
-  return 2;
-}
+using fivrs::cli::fail;
 
 bool parseNumber(const std::string& s, double* out) {
   try {

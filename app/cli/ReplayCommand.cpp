@@ -4,6 +4,7 @@
 #include <iostream>
 #include <limits>
 
+#include "CliFail.h"
 #include "io/DatasetWriter.h"
 #include "io/recording/ReplayCarving.h"
 #include "io/recording/SessionReader.h"
@@ -12,12 +13,7 @@ const char* const kReplayUsage =
     "  replay REC --out FILE.seg.nrrd [--anatomy PATH] [--until SECONDS]\n"
     "                                      the recording's removals applied to its anatomy\n";
 
-namespace {
-int fail(const std::string& message) {
-  std::cerr << "error: " << message << "\n";
-  return 2;
-}
-}  // namespace
+using fivrs::cli::fail;
 
 int runReplay(const std::vector<std::string>& args) {
   std::string rec, out, anatomy;

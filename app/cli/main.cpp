@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "CliFail.h"
 #include "io/DataSource.h"
 #include "io/DatasetWriter.h"
 #include "io/InfoJson.h"
@@ -30,10 +31,7 @@ constexpr const char* kUsage =
     "PATH: a DICOM file or folder, .nrrd/.nhdr, .seg.nrrd, .nii/.nii.gz, an ADF .yaml,\n"
     "      or demo:temporal-bone[?spacing=MM]\n";
 
-int fail(const std::string& message) {
-  std::cerr << "error: " << message << "\n";
-  return 2;
-}
+using fivrs::cli::fail;
 
 // Splits ARGS into positional paths and the --series option; false with *error on anything else.
 bool parsePathsAndSeries(const std::vector<std::string>& args, const std::string& command,
