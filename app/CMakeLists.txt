@@ -18,7 +18,9 @@ add_library(fivrs_app STATIC
   DrillSession.cpp DrillSession.h
   DrillDock.cpp DrillDock.h
   MainWindowDrilling.cpp
-  MetricsDock.cpp MetricsDock.h MetricsCharts.cpp MetricsCharts.h)
+  MetricsDock.cpp MetricsDock.h MetricsCharts.cpp MetricsCharts.h
+  ReplayCarver.cpp ReplayCarver.h ReplayModel.cpp ReplayModel.h ForcePlot.cpp ForcePlot.h
+  RecordingsDock.cpp RecordingsDock.h RecordingsDockOpen.cpp)
 target_link_libraries(fivrs_app PUBLIC fivrs_io fivrs_widgets fivrs_sim fivrs_devices fivrs_io_replay Qt6::Multimedia)
 target_link_libraries(fivrs_app PUBLIC Qt6::Charts)
 target_compile_definitions(fivrs_app PRIVATE

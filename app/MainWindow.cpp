@@ -15,6 +15,7 @@
 #include "AboutDialog.h"
 #include "BackgroundLoader.h"
 #include "DicomBrowserDock.h"
+#include "RecordingsDock.h"
 #include "devices/KeyboardMouseDevice.h"
 #include "core/Document.h"
 #include "core/SegmentationResampler.h"
@@ -97,6 +98,7 @@ void MainWindow::buildDocks() {
   QDockWidget* dDrill = makeDock(this, tr("Drill"), "dock-drill", drilling.drill);
   QDockWidget* dDevices = makeDock(this, tr("Devices"), "dock-devices", drilling.devices);
   QDockWidget* dMetrics = makeDock(this, tr("Metrics"), "dock-metrics", drilling.metrics);
+  QDockWidget* dRecordings = makeDock(this, tr("Recordings"), "dock-recordings", drilling.recordings);
 
   // Slicer's "four-up": 3D top left, axial top right, coronal bottom left, sagittal bottom
   // right; panels on the left.
@@ -112,15 +114,18 @@ void MainWindow::buildDocks() {
   addDockWidget(Qt::LeftDockWidgetArea, dDevices);
   tabifyDockWidget(dData, dDevices);
   dData->raise();
-  // Metrics are read beside the 3D view, not in the narrow panel column.
-  addDockWidget(Qt::RightDockWidgetArea, dMetrics);
-  tabifyDockWidget(d3, dMetrics);
-  d3->raise();
+  // A replay is watched in the 3D view: its dock sits with the panels, not over the view.
+  addDockWidget(Qt::LeftDockWidgetArea, dRecordings);
+  tabifyDockWidget(dSeg, dRecordings);
+  dSeg->raise();
   dSeg->raise();
   addDockWidget(Qt::RightDockWidgetArea, d3);
   splitDockWidget(d3, dAx, Qt::Horizontal);
   splitDockWidget(d3, dCo, Qt::Vertical);
   splitDockWidget(dAx, dSa, Qt::Vertical);
+  // Metrics are read beside the 3D view, not in the narrow panel column.
+  tabifyDockWidget(d3, dMetrics);
+  d3->raise();
 
   auto* toolbar = addToolBar(tr("Slice display"));
   toolbar->setObjectName("toolbar-slice-display");
@@ -155,6 +160,10 @@ void MainWindow::buildMenus() {
   });
   file->addSeparator();
   file->addAction(tr("Save segmentation &as..."), QKeySequence::SaveAs, this, &MainWindow::saveSegmentationWithDialog);
+  file->addAction(tr("Open &recording..."), this, [this] {
+    if (QDockWidget* d = dock("dock-recordings")) { d->show(); d->raise(); }
+    recordings_->openFileWithDialog();
+  });
   file->addAction(tr("Add recording to &metrics..."), this, [this] {
     const QString path = QFileDialog::getOpenFileName(this, tr("Recording"), QString(), tr("FIVRS recording (*.h5)"));
     if (path.isEmpty()) return;

@@ -22,6 +22,7 @@ class DicomBrowserDock;
 class DrillSession;
 class DrillSoundPlayer;
 class MetricsDock;
+class RecordingsDock;
 struct LoadResult;
 namespace devices {
 class DeviceMonitor;
@@ -41,6 +42,7 @@ class MainWindow : public QMainWindow {
   SegmentsPanel* segmentsPanel() const { return segments_; }
   DicomBrowserDock* dicomBrowser() const { return dicom_; }
   DrillSession* drillSession() const { return drillSession_; }
+  RecordingsDock* recordingsDock() const { return recordings_; }
   QDockWidget* dock(const QString& objectName) const;
   QList<QDockWidget*> docks() const;
 
@@ -73,6 +75,7 @@ class MainWindow : public QMainWindow {
     QWidget* drill;
     QWidget* devices;
     QWidget* metrics;
+    QWidget* recordings;
   };
   DrillingPanels buildDrilling();
   // Reads a recording and adds its skill metrics to the Metrics dock; false with *error.
@@ -101,6 +104,7 @@ class MainWindow : public QMainWindow {
   DrillSession* drillSession_ = nullptr;
   DrillSoundPlayer* sound_ = nullptr;
   MetricsDock* metrics_ = nullptr;
+  RecordingsDock* recordings_ = nullptr;
   devices::KeyboardMouseDevice* keyboard_ = nullptr;
   devices::DevicesModel* devicesModel_ = nullptr;
   devices::DeviceMonitor* deviceMonitor_ = nullptr;

@@ -14,6 +14,7 @@
 #include "DrillSession.h"
 #include "DrillSoundPlayer.h"
 #include "MetricsDock.h"
+#include "RecordingsDock.h"
 #include "io/recording/RecordingMetrics.h"
 #include "io/recording/SessionReader.h"
 #include "MainWindow.h"
@@ -124,7 +125,13 @@ MainWindow::DrillingPanels MainWindow::buildDrilling() {
     if (!addRecordingToMetrics(drillSession_->recordedFiles().front(), &error))
       statusBar()->showMessage(tr("Metrics: %1").arg(error), 8000);
   });
-  return {dock, devicesPanel, metrics_};
+  // Replays carve a copy of the anatomy in the same views; the warning goes where the live one does.
+  recordings_ = new RecordingsDock(document_.get(), view3D_, this);
+  connect(recordings_, &RecordingsDock::statusMessage, this, [this](const QString& t) { statusBar()->showMessage(t, 5000); });
+  connect(recordings_, &RecordingsDock::warningChanged, this, [this](const QString& t) {
+    for (SliceView* v : slices_) v->setOverlayText(t);
+  });
+  return {dock, devicesPanel, metrics_, recordings_};
 }
 
 bool MainWindow::addRecordingToMetrics(const QString& path, QString* error) {
