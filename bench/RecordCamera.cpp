@@ -1,0 +1,254 @@
+// Camera frames for the recording benchmarks: rendered-looking synthetic images and the writer
+// that stores them the way the recorder stores its rows.
+#include "RecordBench.h"
+
+namespace fivrs::bench::record {
+namespace {
+// ---------------------------------------------------------------------------------------------
+// Camera frames: what the FIVRS simulator recorded per frame (INTERFACES.md /vision_data:
+// l_img, r_img, segm (H,W,3) uint8, depth (H,W) float32 mm). Rendered-looking synthetic frames:
+// a shaded, textured bone surface with a drilled groove, the nerve showing through it, a sinus,
+// drapes around the opening, and the burr and its shaft moving from frame to frame.
+
+
+struct Frame {
+  std::vector<uint8_t> left, right, segm;  // kH * kW * 3
+  std::vector<float> depth;                // kH * kW
+};
+
+double hash2(int x, int y) {
+  uint32_t h = static_cast<uint32_t>(x) * 374761393u + static_cast<uint32_t>(y) * 668265263u;
+  h = (h ^ (h >> 13)) * 1274126177u;
+  return double((h ^ (h >> 16)) & 0xffff) / 65535.0;
+}
+double valueNoise(double x, double y) {
+  const int xi = static_cast<int>(std::floor(x)), yi = static_cast<int>(std::floor(y));
+  const double fx = x - xi, fy = y - yi;
+  const double sx = fx * fx * (3 - 2 * fx), sy = fy * fy * (3 - 2 * fy);
+  const double a = hash2(xi, yi), b = hash2(xi + 1, yi), c = hash2(xi, yi + 1), d = hash2(xi + 1, yi + 1);
+  return (a + (b - a) * sx) + ((c + (d - c) * sx) - (a + (b - a) * sx)) * sy;
+}
+
+Frame renderFrame(int index) {
+  Frame f;
+  f.left.resize(std::size_t(kW) * kH * 3);
+  f.right.resize(f.left.size());
+  f.segm.resize(f.left.size());
+  f.depth.resize(std::size_t(kW) * kH);
+  const double phase = 0.4 * index;
+  const double bx = 16 + 6 * std::sin(phase), by = 12 + 4 * std::cos(0.7 * phase), br = 2.0;
+  auto groove = [](double x, double y) { return y - (12 + 3 * std::sin(0.3 * x)); };
+  auto height = [&](double x, double y) {
+    const double g = groove(x, y);
+    return 1.5 * std::sin(0.35 * x) * std::cos(0.27 * y) + 0.4 * valueNoise(0.8 * x, 0.8 * y) -
+           1.8 * std::exp(-g * g / 6.0) - 1.2 * std::exp(-((x - bx) * (x - bx) + (y - by) * (y - by)) / 4.0);
+  };
+  const double lx = -0.4, ly = -0.5, lz = 0.77;  // light direction
+  for (int eye = 0; eye < 2; ++eye) {
+    std::vector<uint8_t>& img = eye == 0 ? f.left : f.right;
+    const double shift = eye == 0 ? 0.0 : 0.8;  // stereo disparity, mm
+    for (int v = 0; v < kH; ++v)
+      for (int u = 0; u < kW; ++u) {
+        const double x = (u - 320) / 20.0 + 16 + shift, y = (v - 240) / 20.0 + 12;
+        const std::size_t p = std::size_t(v) * kW + u;
+        double rgb[3];
+        uint8_t label[3];
+        float depth;
+        const double ex = (u - 320) / 300.0, ey = (v - 240) / 220.0;
+        const double dx = x - bx, dy = y - by;
+        const double shaftT = std::clamp((dx * 0.8 + dy * -0.6), 0.0, 20.0);
+        const double shaftD = std::hypot(dx - 0.8 * shaftT, dy + 0.6 * shaftT);
+        if (dx * dx + dy * dy < br * br) {  // the burr: a shiny sphere
+          const double nz = std::sqrt(1 - (dx * dx + dy * dy) / (br * br)), nx = dx / br, ny = dy / br;
+          const double diff = std::max(0.0, nx * lx + ny * ly + nz * lz);
+          const double spec = std::pow(std::max(0.0, 2 * diff * nz - lz), 20);
+          for (int c = 0; c < 3; ++c) rgb[c] = 0.7 * (0.2 + 0.8 * diff) + 0.3 * spec;
+          label[0] = label[1] = label[2] = 128;
+          depth = float(100.0 - 2.0 - br * nz);
+        } else if (shaftT > 0 && shaftD < 0.5) {  // the shaft
+          const double s = 0.5 + 0.4 * (0.5 - shaftD);
+          rgb[0] = rgb[1] = s;
+          rgb[2] = s * 1.05;
+          label[0] = label[1] = label[2] = 160;
+          depth = float(95.0 - 0.2 * shaftT);
+        } else if (ex * ex + ey * ey < 1.0) {  // bone in the opening
+          const double h = height(x, y);
+          const double hx = (height(x + 0.05, y) - height(x - 0.05, y)) / 0.1;
+          const double hy = (height(x, y + 0.05) - height(x, y - 0.05)) / 0.1;
+          const double n = std::sqrt(hx * hx + hy * hy + 1);
+          const double diff = std::max(0.0, (-hx * lx - hy * ly + lz) / n);
+          const double tex = 0.88 + 0.12 * valueNoise(3 * x, 3 * y);
+          double alb[3] = {0.93 * tex, 0.87 * tex, 0.72 * tex};
+          const double g = groove(x, y);
+          const bool nerve = std::fabs(g) < 0.6 && x > 8 && x < 26;
+          const bool sinus = (x - 26) * (x - 26) + (y - 6) * (y - 6) < 9;
+          if (nerve) alb[0] = 0.95, alb[1] = 0.85, alb[2] = 0.35;
+          if (sinus) alb[0] = 0.45, alb[1] = 0.35, alb[2] = 0.6;
+          const double spec = 0.15 * std::pow(diff, 12);
+          for (int c = 0; c < 3; ++c) rgb[c] = alb[c] * (0.25 + 0.75 * diff) + spec;
+          const uint8_t bone[3] = {230, 216, 166}, nv[3] = {255, 255, 0}, sv[3] = {0, 0, 255};
+          std::memcpy(label, nerve ? nv : sinus ? sv : bone, 3);
+          depth = float(100.0 - h);
+        } else {  // drapes
+          const double s = 0.12 + 0.05 * valueNoise(0.3 * x, 0.3 * y);
+          rgb[0] = s * 0.5;
+          rgb[1] = s;
+          rgb[2] = s * 0.7;
+          label[0] = label[1] = label[2] = 0;
+          depth = 105.0f;
+        }
+        for (int c = 0; c < 3; ++c) img[p * 3 + c] = static_cast<uint8_t>(std::clamp(rgb[c], 0.0, 1.0) * 255.0 + 0.5);
+        if (eye == 0) {
+          std::memcpy(&f.segm[p * 3], label, 3);
+          f.depth[p] = depth;
+        }
+      }
+  }
+  return f;
+}
+
+const std::vector<Frame>& frames() {
+  static const std::vector<Frame> all = [] {
+    std::vector<Frame> v;
+    for (int i = 0; i < 12; ++i) v.push_back(renderFrame(i));
+    return v;
+  }();
+  return all;
+}
+
+// Writes frames the way the recorder writes its rows (there is no camera path in it yet): an HDF5
+// file in SWMR mode (libver latest, every dataset created first), extendable chunked datasets
+// with the recorder's compression (StorageLayout: deflate 4 + shuffle), one frame per chunk,
+// flushed every 0.5 s of wall time.
+class VisionWriter {
+ public:
+  explicit VisionWriter(const std::string& path,
+                        recording::ColumnLayout layout = recording::StorageLayout{}.continuous) {
+    file_ = H5::H5File(path, H5F_ACC_EXCL, H5::FileCreatPropList::DEFAULT, recording::fileAccess(true));
+    H5::Group g = recording::ensureGroup(file_, "/vision_data/continuous_data");
+    left_ = create(g, "l_img", H5::PredType::NATIVE_UINT8, 3, layout);
+    right_ = create(g, "r_img", H5::PredType::NATIVE_UINT8, 3, layout);
+    segm_ = create(g, "segm", H5::PredType::NATIVE_UINT8, 3, layout);
+    depth_ = create(g, "depth", H5::PredType::NATIVE_FLOAT, 0, layout);
+    const hsize_t dims[1] = {0}, maxDims[1] = {H5S_UNLIMITED}, chunk[1] = {layout.chunkRows};
+    H5::DSetCreatPropList p;
+    p.setChunk(1, chunk);
+    if (layout.shuffle && layout.gzipLevel > 0) p.setShuffle();
+    if (layout.gzipLevel > 0) p.setDeflate(layout.gzipLevel);
+    time_ = g.createDataSet("time", H5::PredType::NATIVE_DOUBLE, H5::DataSpace(1, dims, maxDims), p);
+    if (H5Fstart_swmr_write(file_.getId()) < 0) throw std::runtime_error("H5Fstart_swmr_write failed");
+  }
+  void write(double time, const Frame& f) {
+    append(left_, f.left.data(), H5::PredType::NATIVE_UINT8, 3);
+    append(right_, f.right.data(), H5::PredType::NATIVE_UINT8, 3);
+    append(segm_, f.segm.data(), H5::PredType::NATIVE_UINT8, 3);
+    append(depth_, f.depth.data(), H5::PredType::NATIVE_FLOAT, 0);
+    const hsize_t n[1] = {rows_ + 1}, start[1] = {rows_}, one[1] = {1};
+    time_.extend(n);
+    H5::DataSpace fs = time_.getSpace();
+    fs.selectHyperslab(H5S_SELECT_SET, one, start);
+    time_.write(&time, H5::PredType::NATIVE_DOUBLE, H5::DataSpace(1, one), fs);
+    ++rows_;
+  }
+  void flush() { file_.flush(H5F_SCOPE_GLOBAL); }
+  void close() {
+    left_.close();
+    right_.close();
+    segm_.close();
+    depth_.close();
+    time_.close();
+    file_.close();
+  }
+
+ private:
+  static H5::DataSet create(H5::Group& g, const char* name, const H5::DataType& type, hsize_t channels,
+                            const recording::ColumnLayout& layout) {
+    const int rank = channels ? 4 : 3;
+    const hsize_t dims[4] = {0, kH, kW, channels}, maxDims[4] = {H5S_UNLIMITED, kH, kW, channels};
+    const hsize_t chunk[4] = {1, kH, kW, channels};
+    H5::DSetCreatPropList p;
+    p.setChunk(rank, chunk);
+    if (layout.shuffle && layout.gzipLevel > 0) p.setShuffle();
+    if (layout.gzipLevel > 0) p.setDeflate(layout.gzipLevel);
+    p.setFillTime(H5D_FILL_TIME_ALLOC);
+    return g.createDataSet(name, type, H5::DataSpace(rank, dims, maxDims), p);
+  }
+  void append(H5::DataSet& d, const void* data, const H5::DataType& type, hsize_t channels) {
+    const int rank = channels ? 4 : 3;
+    const hsize_t n[4] = {rows_ + 1, kH, kW, channels}, start[4] = {rows_, 0, 0, 0}, count[4] = {1, kH, kW, channels};
+    d.extend(n);
+    H5::DataSpace fs = d.getSpace();
+    fs.selectHyperslab(H5S_SELECT_SET, count, start);
+    d.write(data, type, H5::DataSpace(rank, count), fs);
+  }
+  H5::H5File file_;
+  H5::DataSet left_, right_, segm_, depth_, time_;
+  hsize_t rows_ = 0;
+};
+
+
+
+}  // namespace
+
+void prepareFrames() { frames(); }
+
+VisionResult writeVision(const std::string& path, double rateHz, double duration, Clock::time_point start) {
+  VisionResult res;
+  const double cpu0 = threadCpu();
+  try {
+    recording::QuietHdf5Errors quiet;
+    VisionWriter w(path);
+    const auto& all = frames();
+    const int count = static_cast<int>(std::lround(duration * rateHz));
+    auto lastFlush = start;
+    std::this_thread::sleep_until(start);
+    for (int n = 0; n < count; ++n) {
+      const auto due = start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(n / rateHz));
+      std::this_thread::sleep_until(due);
+      const auto t0 = Clock::now();
+      if (seconds(t0 - due) > 1.0 / rateHz) ++res.late;  // a whole frame period behind
+      w.write(n / rateHz, all[std::size_t(n) % all.size()]);
+      if (t0 - lastFlush >= std::chrono::milliseconds(500)) {
+        w.flush();
+        lastFlush = t0;
+      }
+      res.worstFrameMs = std::max(res.worstFrameMs, 1e3 * seconds(Clock::now() - t0));
+      ++res.written;
+    }
+    w.close();
+  } catch (const H5::Exception& e) {
+    res.error = recording::hdf5ErrorText(e);
+  } catch (const std::exception& e) {
+    res.error = e.what();
+  }
+  res.cpu = threadCpu() - cpu0;
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0) res.bytes = static_cast<uint64_t>(st.st_size);
+  return res;
+}
+
+// What a frame costs with another compression: the distinct frames written back to back (not
+// paced) by the same writer; CPU ms and bytes per frame.
+
+FrameCost frameCost(int level) {
+  QTemporaryDir dir;
+  const auto& all = frames();
+  const std::string path = dir.filePath("f.h5").toStdString();
+  FrameCost res;
+  const double cpu0 = threadCpu();
+  try {
+    recording::QuietHdf5Errors quiet;
+    VisionWriter w(path, {1, level, level > 0});
+    for (std::size_t n = 0; n < all.size(); ++n) w.write(double(n), all[n]);
+    w.close();
+  } catch (const std::exception&) {
+    return {};
+  }
+  res.cpuMs = 1e3 * (threadCpu() - cpu0) / double(all.size());
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0) res.mb = double(st.st_size) / 1e6 / double(all.size());
+  return res;
+}
+
+
+}  // namespace fivrs::bench::record
