@@ -236,8 +236,8 @@ std::size_t DrillSimulation::reset() {
   return n;
 }
 
-std::vector<SegmentRemoval> DrillSimulation::removedBySegment() const {
-  std::vector<SegmentRemoval> out = removed_;
+std::vector<SegmentRemovalTotal> DrillSimulation::removedBySegment() const {
+  std::vector<SegmentRemovalTotal> out = removed_;
   for (std::size_t s = 0; s < out.size(); ++s) out[s].volumeMm3 = double(removedUnits_[s]) * grid_.voxelVolumeMm3() / 255.0;
   return out;
 }

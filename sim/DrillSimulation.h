@@ -18,7 +18,7 @@
 
 namespace fivrs::sim {
 
-struct SegmentRemoval {
+struct SegmentRemovalTotal {
   uint64_t voxels = 0;      // voxels that went from material to removed
   double volumeMm3 = 0.0;   // material removed, fractional voxels included
 };
@@ -49,7 +49,7 @@ class DrillSimulation : private MaterialChangeSink {
   const DrillParameters& parameters() const { return params_; }
   const MaterialGrid& material() const { return grid_; }
   // Per segment, in segment-table order (net of undo and reset).
-  std::vector<SegmentRemoval> removedBySegment() const;
+  std::vector<SegmentRemovalTotal> removedBySegment() const;
   double removedVolumeMm3() const;
   uint64_t removalEvents() const { return removalCount_; }
   std::size_t warningCount() const { return warnings_; }
@@ -85,7 +85,7 @@ class DrillSimulation : private MaterialChangeSink {
   Vec3 lastGoalGrid_{0, 0, 0};
   MoveResult lastMove_;
   uint64_t removalCount_ = 0;
-  std::vector<SegmentRemoval> removed_;
+  std::vector<SegmentRemovalTotal> removed_;
   std::vector<int64_t> removedUnits_;      // per segment, 1/255 voxel units
   std::vector<double> criticalDistance_;   // per segment, this tick
   std::vector<uint8_t> warningActive_;     // per segment

@@ -23,7 +23,7 @@ struct ScenarioRunOptions {
 struct ScenarioRunSummary {
   uint64_t ticks = 0;
   double removedVolumeMm3 = 0.0;
-  std::vector<SegmentRemoval> removedBySegment;
+  std::vector<SegmentRemovalTotal> removedBySegment;
   std::size_t warnings = 0;
   double maxForceN = 0.0;
   double worstTickMicros = 0.0;
