@@ -132,6 +132,21 @@ class TestDrillSession : public QObject {
     session->stop();
   }
 
+  void stalledInputStopsTheDrill() {
+    // The devices are polled on the GUI thread; if it stops publishing (a hang), the haptic
+    // thread must not keep drilling on the last command.
+    MainWindow window;
+    window.document()->addDataset(test::makeBlock(6.0, 0.25));
+    DrillSession* session = window.drillSession();
+    QString error;
+    QVERIFY2(session->start(&error), qPrintable(error));
+    session->mixer()->toggleDrill();
+    QTRY_VERIFY_WITH_TIMEOUT(session->state().drillOn, 2000);
+    session->mixer()->stop();  // nothing is published any more
+    QTRY_VERIFY_WITH_TIMEOUT(!session->state().drillOn, 1500);
+    session->stop();
+  }
+
   void aDataSetWithoutSegmentsCannotBeDrilled() {
     MainWindow window;
     auto ct = test::makeBlock(4.0, 0.5);
