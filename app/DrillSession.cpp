@@ -286,17 +286,13 @@ void DrillSession::handleEvent(const sim::SimEvent& e) {
 
 std::shared_ptr<Dataset> DrillSession::drilledDataset() const {
   if (!dataset_ || !dataset_->segmentation || !dataset_->occupancy) return nullptr;
-  auto out = std::make_shared<Dataset>(*dataset_);
-  auto seg = std::make_shared<Segmentation>(*dataset_->segmentation);
+  // Removed: material the session started with that has less than half of it left, the same
+  // rule as the simulation's own result; the replay's code applies it to the anatomy.
   const uint8_t* occ = dataset_->occupancy->data<uint8_t>();
   const std::vector<uint8_t>& initial = sim_->material().initialOccupancy();
-  for (int l = 0; l < seg->layerCount(); ++l) {
-    uint8_t* labels = seg->layer(l).data<uint8_t>();
-    for (std::size_t v = 0; v < seg->geometry().voxelCount(); ++v)
-      if (initial[v] && occ[v] < 128) labels[v] = 0;
-  }
-  out->segmentation = seg;
-  if (dataset_->image == dataset_->segmentation->layerPtr(0)) out->image = seg->layerPtr(0);
+  std::vector<uint8_t> removed(initial.size(), 0);
+  for (std::size_t v = 0; v < removed.size(); ++v) removed[v] = initial[v] && occ[v] < sim::MaterialGrid::kSolidThreshold;
+  auto out = recording::drilledAnatomy(*dataset_, removed);
   out->occupancy.reset();
   return out;
 }

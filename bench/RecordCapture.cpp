@@ -1,35 +1,14 @@
 // The recording benchmarks' input: 20 s of the real simulation, captured once, replayed into
 // the recorder's channel tick by tick.
 #include "RecordBench.h"
+#include "sim/DrillFixtures.h"
 
 namespace fivrs::bench::record {
 namespace {
 
 // A 20 mm bone cube at 0.1 mm (8 M voxels) with a facial-nerve bar 1.5 mm under the top face.
 std::shared_ptr<Dataset> boneBlock() {
-  const int n = 200;
-  const double h = 0.1;
-  ImageGeometry g;
-  g.dims = {n, n, n};
-  g.spacing = {h, h, h};
-  auto d = std::make_shared<Dataset>();
-  d->id = d->name = "bench-record-block";
-  d->segmentation = std::make_shared<Segmentation>(g, 1);
-  d->image = d->segmentation->layerPtr(0);
-  uint8_t* lab = d->segmentation->layer(0).data<uint8_t>();
-  for (int k = 0; k < n; ++k)
-    for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i)
-        lab[g.linearIndex(i, j, k)] = std::hypot(j * h - 9.0, k * h - 18.4) < 0.6 ? 2 : 1;
-  Segment bone;
-  bone.name = "Bone";
-  bone.labelValue = 1;
-  Segment nerve;
-  nerve.name = "Facial nerve";
-  nerve.labelValue = 2;
-  nerve.critical = true;
-  d->segmentation->segments() = {bone, nerve};
-  return d;
+  return test::makeBlock(20.0, 0.1, [](double, double y, double z) { return std::hypot(y - 9.0, z - 18.4) < 0.6; });
 }
 
 // Strokes back and forth along x over the top face (z = 20) at 6 mm/s, 0.5 mm deep, stepping

@@ -6,6 +6,7 @@
 
 #include "Benchmark.h"
 #include "sim/DrillSimulation.h"
+#include "sim/DrillFixtures.h"
 
 namespace fivrs::bench {
 namespace {
@@ -13,28 +14,7 @@ namespace {
 // A 20 mm bone cube at 0.1 mm (8 M voxels) with a critical bar near the stroke, so proximity
 // queries find voxels every tick.
 std::shared_ptr<Dataset> boneBlock() {
-  const int n = 200;
-  const double h = 0.1;
-  ImageGeometry g;
-  g.dims = {n, n, n};
-  g.spacing = {h, h, h};
-  auto d = std::make_shared<Dataset>();
-  d->id = d->name = "bench-block";
-  d->segmentation = std::make_shared<Segmentation>(g, 1);
-  d->image = d->segmentation->layerPtr(0);
-  uint8_t* lab = d->segmentation->layer(0).data<uint8_t>();
-  for (int k = 0; k < n; ++k)
-    for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i) {
-        const double y = j * h, z = k * h;
-        lab[g.linearIndex(i, j, k)] = std::hypot(y - 14.5, z - 10.0) < 0.6 ? 2 : 1;
-      }
-  Segment bone;
-  bone.name = "Bone"; bone.labelValue = 1;
-  Segment nerve;
-  nerve.name = "Facial nerve"; nerve.labelValue = 2; nerve.critical = true;
-  d->segmentation->segments() = {bone, nerve};
-  return d;
+  return test::makeBlock(20.0, 0.1, [](double, double y, double z) { return std::hypot(y - 14.5, z - 10.0) < 0.6; });
 }
 
 struct TickTimes {

@@ -1,5 +1,5 @@
 #pragma once
-// Anatomies and inputs for drilling tests, built in code: a solid bone block with its corner at
+// Anatomies and inputs for drilling tests and benchmarks, built in code: a solid bone block with its corner at
 // the LPS origin (as the acceptance fixture), optionally with a critical "facial nerve" bar.
 #include <cmath>
 #include <functional>
