@@ -10,6 +10,7 @@ PACKAGES=(
   xvfb xauth libgl1-mesa-dri mesa-utils clang libclang-rt-14-dev
   python3 python3-numpy python3-pil python3-h5py
   dcm2niix
+  libzmq3-dev cppzmq-dev libmsgpack-cxx-dev python3-zmq python3-msgpack
 )
 if [ "$(id -u)" -ne 0 ]; then SUDO=sudo; else SUDO=; fi
 missing=()
