@@ -17,7 +17,7 @@ add_library(fivrs_app STATIC
   DrillSoundPlayer.cpp DrillSoundPlayer.h
   DrillSession.cpp DrillSession.h
   DrillDock.cpp DrillDock.h
-  MainWindowDrilling.cpp
+  MainWindowDrilling.cpp CameraFrame.cpp CameraFrame.h
   MetricsDock.cpp MetricsDock.h MetricsCharts.cpp MetricsCharts.h
   ReplayCarver.cpp ReplayCarver.h ReplayModel.cpp ReplayModel.h ForcePlot.cpp ForcePlot.h
   RecordingsDock.cpp RecordingsDock.h RecordingsDockOpen.cpp)
@@ -28,6 +28,24 @@ target_compile_definitions(fivrs_app PRIVATE
   FIVRS_ITK_VERSION="${ITK_VERSION}"
   FIVRS_DCMTK_VERSION="${DCMTK_VERSION}"
   FIVRS_HDF5_VERSION="${HDF5_VERSION}")
+
+# The supervision protocol between the workstation and fivrs-session (local socket).
+find_package(Qt6 6.4 REQUIRED COMPONENTS Network)
+add_library(fivrs_session_control STATIC
+  session/ControlProtocol.cpp session/ControlProtocol.h session/ControlChannel.cpp session/ControlChannel.h)
+target_link_libraries(fivrs_session_control PUBLIC Qt6::Core Qt6::Network)
+target_link_libraries(fivrs_app PUBLIC fivrs_session_control)
+
+# fivrs-session: the immersive session process on the same drilling, rendering and recording code.
+add_library(fivrs_session STATIC
+  session/SessionOptions.cpp session/SessionOptions.h
+  session/SessionHud.cpp session/SessionHud.h
+  session/SessionOutput.cpp session/SessionOutput.h
+  session/ImmersiveSession.cpp session/ImmersiveSession.h)
+target_link_libraries(fivrs_session PUBLIC fivrs_app)
+add_executable(fivrs-session session/main.cpp)
+target_link_libraries(fivrs-session PRIVATE fivrs_session)
+target_compile_definitions(fivrs-session PRIVATE FIVRS_VERSION="${PROJECT_VERSION}")
 
 add_executable(fivrs main.cpp)
 target_link_libraries(fivrs PRIVATE fivrs_app)

@@ -1,6 +1,9 @@
 #include "DrillSession.h"
 
 #include <QDateTime>
+#include <QElapsedTimer>
+#include <QFileInfo>
+#include <QThread>
 #include <cmath>
 #include <limits>
 
@@ -93,19 +96,44 @@ void DrillSession::stop() {
   mixer_->stop();
   drain();
   thread_.reset();
-  if (recorder_) {
-    recorder_->stop();
-    lastFiles_.clear();
-    for (const std::string& f : recorder_->files()) lastFiles_ << QString::fromStdString(f);
-    emit eventLogged(tr("Recorded %1 file(s) in %2").arg(lastFiles_.size()).arg(recordFolder_));
-    recorder_.reset();
-    recordChannel_.reset();
-  }
+  closeRecorder();
   if (sound_) sound_->setRunning(false);
   warningText_.clear();
   emit warningChanged(QString());
   emit activeChanged(false);
   emit eventLogged(tr("Drilling session stopped."));
+}
+
+void DrillSession::stopRecording() {
+  if (!recorder_) return;
+  if (thread_) {
+    sim::SimulationCommand c;
+    c.kind = sim::SimulationCommand::Kind::Unsubscribe;
+    c.channel = recordChannel_;
+    // The loop applies commands between ticks: detached within a few milliseconds.
+    while (!thread_->post(c)) QThread::msleep(1);
+    QElapsedTimer wait;
+    wait.start();
+    while (recordChannel_->subscribed() && wait.elapsed() < 2000) QThread::msleep(1);
+  }
+  closeRecorder();
+}
+
+void DrillSession::closeRecorder() {
+  if (!recorder_) return;
+  recorder_->stop();
+  lastFiles_.clear();
+  for (const std::string& f : recorder_->files()) lastFiles_ << QString::fromStdString(f);
+  emit eventLogged(tr("Recorded %1 file(s) in %2").arg(lastFiles_.size()).arg(recordFolder_));
+  recorder_.reset();
+  recordChannel_.reset();
+}
+
+qint64 DrillSession::recordingBytes() const {
+  if (!recorder_) return 0;
+  qint64 bytes = 0;
+  for (const std::string& f : recorder_->files()) bytes += QFileInfo(QString::fromStdString(f)).size();
+  return bytes;
 }
 
 void DrillSession::setRecording(const QString& folder, const QString& participant) {

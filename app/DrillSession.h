@@ -56,6 +56,13 @@ class DrillSession : public QObject {
   // at start(); an empty folder turns recording off.
   void setRecording(const QString& folder, const QString& participant);
   QString recordingFolder() const { return recordFolder_; }
+  bool recording() const { return recorder_ != nullptr; }
+  // Ends the running session's recording (files closed cleanly) while drilling goes on. A new
+  // recording starts with the next start(): a recording always begins on the intact anatomy, so
+  // replaying it stays exact.
+  void stopRecording();
+  // Bytes in the recording's files so far (0 when not recording).
+  qint64 recordingBytes() const;
   // Files the running (or last) session wrote.
   QStringList recordedFiles() const;
 
@@ -102,6 +109,7 @@ class DrillSession : public QObject {
   QString recordFolder_, participant_ = QStringLiteral("anonymous");
   QStringList lastFiles_;
   bool startRecorder();
+  void closeRecorder();
   sim::LatestValue<sim::DrillInput> input_;
   devices::InputMixer* mixer_ = nullptr;
   DrillSoundPlayer* sound_ = nullptr;

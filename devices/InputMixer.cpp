@@ -158,8 +158,12 @@ void InputMixer::onAction(DeviceAction action) {
   }
 }
 
+void InputMixer::setBurrSizes(std::vector<double> sizesMm) {
+  if (!sizesMm.empty()) burrSizes_ = std::move(sizesMm);
+}
+
 void InputMixer::stepBurr(int direction) {
-  const auto& sizes = sim::kBurrDiametersMm;
+  const auto& sizes = burrSizes_;
   const int n = static_cast<int>(sizes.size());
   int nearest = 0;
   for (int i = 1; i < n; ++i)

@@ -19,6 +19,7 @@
 #include <QPointer>
 #include <QSet>
 #include <QTimer>
+#include <vector>
 
 #include "GoalTracker.h"
 #include "InputDevice.h"
@@ -49,6 +50,8 @@ class InputMixer : public QObject {
   void setHapticWorkspace(const HapticWorkspace& workspace) { tracker_.setWorkspace(workspace); }
   void setBurr(const sim::Burr& burr) { burr_ = burr; }  // sync with the simulation, no signal
   const sim::Burr& burr() const { return burr_; }
+  // The sizes the burr keys and buttons cycle through (a session's burr set; default all four).
+  void setBurrSizes(std::vector<double> sizesMm);
 
   // Polls the devices and publishes every intervalMs (default 4 ms, 250 Hz).
   void start(int intervalMs = 4);
@@ -110,6 +113,7 @@ class InputMixer : public QObject {
   QString lostMessage_;
   GoalTracker tracker_;
   sim::Burr burr_;
+  std::vector<double> burrSizes_{sim::kBurrDiametersMm.begin(), sim::kBurrDiametersMm.end()};
   sim::DrillInput current_;
   QString status_;
   QTimer timer_;

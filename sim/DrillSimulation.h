@@ -30,6 +30,8 @@ class DrillSimulation : private MaterialChangeSink {
 
   // Before the first tick.
   void subscribe(std::shared_ptr<SimulationChannel> channel) { publisher_.subscribe(std::move(channel)); }
+  // Between ticks only (SimulationThread's Unsubscribe command while it runs).
+  void unsubscribe(const std::shared_ptr<SimulationChannel>& channel) { publisher_.unsubscribe(channel); }
   void setBackpressure(Backpressure mode) { publisher_.setBackpressure(mode); }
 
   // One haptic tick (1 / rateHz seconds of simulation time).

@@ -38,6 +38,10 @@ class SimulationChannel {
   // order; nothing is dropped). A consumer that sees this grow is too slow.
   std::size_t heldBack() const { return heldBack_.load(std::memory_order_relaxed); }
   void setHeldBack(std::size_t n) { heldBack_.store(n, std::memory_order_relaxed); }
+  // Whether a simulation publishes to this channel (set by the publisher's thread). After it
+  // turns false nothing more arrives: the consumer can drain for the last time.
+  bool subscribed() const { return subscribed_.load(std::memory_order_acquire); }
+  void setSubscribed(bool on) { subscribed_.store(on, std::memory_order_release); }
 
  private:
   std::unique_ptr<SpscRing<OccupancyChange>> occupancy_;
@@ -46,6 +50,7 @@ class SimulationChannel {
   std::unique_ptr<SpscRing<DrillState>> states_;
   std::unique_ptr<SpscRing<SimEvent>> events_;
   std::atomic<std::size_t> heldBack_{0};
+  std::atomic<bool> subscribed_{false};
 };
 
 }  // namespace fivrs::sim

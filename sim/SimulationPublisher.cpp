@@ -1,5 +1,6 @@
 #include "SimulationPublisher.h"
 
+#include <chrono>
 #include <thread>
 
 namespace fivrs::sim {
@@ -7,7 +8,29 @@ namespace fivrs::sim {
 void SimulationPublisher::subscribe(std::shared_ptr<SimulationChannel> channel) {
   if (!channel) return;
   anyOccupancy_ = anyOccupancy_ || channel->occupancy();
+  channel->setSubscribed(true);
   subscribers_.push_back({std::move(channel), {}, {}, {}, {}, {}});
+}
+
+void SimulationPublisher::unsubscribe(const std::shared_ptr<SimulationChannel>& channel) {
+  for (auto s = subscribers_.begin(); s != subscribers_.end(); ++s) {
+    if (s->channel != channel) continue;
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(50);
+    while (s->held() && std::chrono::steady_clock::now() < deadline) {
+      retry(channel->occupancy(), s->occupancy);
+      retry(channel->removals(), s->removals);
+      retry(channel->restorations(), s->restorations);
+      retry(channel->states(), s->states);
+      retry(channel->events(), s->events);
+      std::this_thread::yield();
+    }
+    channel->setHeldBack(s->held());
+    subscribers_.erase(s);
+    break;
+  }
+  anyOccupancy_ = false;
+  for (const Subscriber& s : subscribers_) anyOccupancy_ = anyOccupancy_ || s.channel->occupancy();
+  if (channel) channel->setSubscribed(false);
 }
 
 template <typename T> bool SimulationPublisher::retry(SpscRing<T>* ring, std::deque<T>& held) {

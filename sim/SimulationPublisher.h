@@ -15,6 +15,9 @@ enum class Backpressure { HoldBack, Wait };
 class SimulationPublisher {
  public:
   void subscribe(std::shared_ptr<SimulationChannel> channel);
+  // Hands the channel what was held back for it (waiting at most ~50 ms for its consumer), then
+  // stops publishing to it; the channel's subscribed() turns false.
+  void unsubscribe(const std::shared_ptr<SimulationChannel>& channel);
   void setBackpressure(Backpressure mode) { mode_ = mode; }
   bool hasOccupancySubscribers() const { return anyOccupancy_; }
 

@@ -33,6 +33,7 @@ void SimulationThread::applyCommands() {
       case SimulationCommand::Kind::SetParameters: sim_.setParameters(c.parameters); break;
       case SimulationCommand::Kind::UndoStroke: sim_.undoLastStroke(); break;
       case SimulationCommand::Kind::Reset: sim_.reset(); break;
+      case SimulationCommand::Kind::Unsubscribe: sim_.unsubscribe(c.channel); break;
     }
   }
 }

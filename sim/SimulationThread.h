@@ -5,6 +5,7 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <thread>
 
 #include "DrillSimulation.h"
@@ -13,9 +14,12 @@
 namespace fivrs::sim {
 
 struct SimulationCommand {
-  enum class Kind : uint8_t { SetBurr, SetParameters, UndoStroke, Reset } kind = Kind::SetBurr;
+  // Unsubscribe detaches `channel` between ticks (a recording stopped while drilling goes on);
+  // the channel says when it is detached (SimulationChannel::subscribed()).
+  enum class Kind : uint8_t { SetBurr, SetParameters, UndoStroke, Reset, Unsubscribe } kind = Kind::SetBurr;
   Burr burr;
   DrillParameters parameters;
+  std::shared_ptr<SimulationChannel> channel;
 };
 
 enum class Pacing { RealTime, AsFastAsPossible };

@@ -1,0 +1,288 @@
+#include "ImmersiveSession.h"
+
+#include <QCoreApplication>
+#include <QFileInfo>
+#include <QImage>
+#include <QJsonArray>
+#include <QLocalSocket>
+#include <QWidget>
+#include <iostream>
+
+#include <vtkRenderer.h>
+
+#include "../CameraFrame.h"
+#include "../DrillSession.h"
+#include "ControlChannel.h"
+#include "SessionHud.h"
+#include "SessionOutput.h"
+#include "core/Document.h"
+#include "devices/DeviceMonitor.h"
+#include "devices/HapticDevice.h"
+#include "devices/InputMixer.h"
+#include "devices/KeyboardMouseDevice.h"
+#include "io/DataSource.h"
+#include "widgets/View3DWidget.h"
+#include "widgets/VtkBridgeWidget.h"
+
+namespace fivrs::session {
+
+ImmersiveSession::ImmersiveSession(SessionOptions options, QObject* parent)
+    : QObject(parent), options_(std::move(options)), document_(std::make_unique<Document>()) {
+  clock_.start();
+  // HMDs refresh at 90 Hz; the frame loop asks for no more (a desktop compositor may give less).
+  frameTimer_.setInterval(11);
+  connect(&frameTimer_, &QTimer::timeout, this, [this] { if (output_) output_->view()->render(); });
+  heartbeatTimer_.setInterval(kHeartbeatIntervalMs);
+  connect(&heartbeatTimer_, &QTimer::timeout, this, &ImmersiveSession::sendHeartbeat);
+  durationTimer_.setSingleShot(true);
+  connect(&durationTimer_, &QTimer::timeout, this, [this] { finish(0); });
+}
+
+ImmersiveSession::~ImmersiveSession() {
+  if (drill_) drill_->stop();
+}
+
+View3DWidget* ImmersiveSession::view() const { return output_ ? output_->view() : nullptr; }
+
+bool ImmersiveSession::start(QString* error) {
+  if (!connectControl(error) || !loadAnatomy(error)) return false;
+  output_ = SessionOutput::open(options_, error);
+  if (!output_) return false;
+  output_->view()->setDataset(document_->activeDataset());
+  connect(document_.get(), &Document::voxelsChanged, output_->view(), &View3DWidget::updateVoxels);
+  connect(output_->view(), &View3DWidget::frameRendered, this, &ImmersiveSession::onFrame);
+  connect(output_.get(), &SessionOutput::closed, this, [this] { finish(0); });
+  hud_ = std::make_unique<SessionHud>(output_->view()->renderer(), output_->hudScale(), output_->hudInset());
+  if (!startDrilling(error)) return false;
+  updateHud();
+  frameClock_.start();
+  frameTimer_.start();
+  heartbeatTimer_.start();
+  if (options_.durationS > 0) durationTimer_.start(int(options_.durationS * 1000));
+  sendHeartbeat();
+  return true;
+}
+
+bool ImmersiveSession::connectControl(QString* error) {
+  if (options_.controlSocket.isEmpty()) return true;
+  auto* socket = new QLocalSocket;
+  socket->connectToServer(options_.controlSocket);
+  if (!socket->waitForConnected(3000)) {
+    if (error)
+      *error = QString("cannot reach the workstation at control socket '%1' (%2): start the session from the "
+                       "workstation's Session dock, or leave out --control")
+                   .arg(options_.controlSocket, socket->errorString());
+    delete socket;
+    return false;
+  }
+  control_ = new ControlChannel(socket, this);
+  connect(control_, &ControlChannel::messageReceived, this, &ImmersiveSession::onMessage);
+  connect(control_, &ControlChannel::protocolError, this, [this](const QString& why) {
+    log(tr("Supervision connection closed: %1").arg(why));
+  });
+  // The workstation went away: the trainee's session and its recording go on; it can be ended here.
+  connect(control_, &ControlChannel::disconnected, this, [this] {
+    if (!finishing_) log(tr("The workstation disconnected; the session goes on (close the window to end it)."));
+  });
+  control_->send(helloMessage(QCoreApplication::applicationPid(), QCoreApplication::applicationVersion()));
+  return true;
+}
+
+bool ImmersiveSession::loadAnatomy(QString* error) {
+  const LoadResult result = loadDataSource(options_.anatomy.toStdString());
+  if (!result.ok()) {
+    if (error) *error = QString::fromStdString(result.error);
+    return false;
+  }
+  for (const auto& d : result.datasets) {
+    if (!d->segmentation) continue;
+    document_->setActiveIndex(document_->addDataset(d));
+    log(tr("Anatomy: %1").arg(QString::fromStdString(d->name)));
+    return true;
+  }
+  if (error)
+    *error = QString("'%1' has no segmentation to drill: open a .seg.nrrd, an ADF volume or a segmented scan "
+                     "(a plain CT can be drilled once it is segmented)").arg(options_.anatomy);
+  return false;
+}
+
+bool ImmersiveSession::startDrilling(QString* error) {
+  if (!drill_) {
+    drill_ = new DrillSession(document_.get(), this);
+    keyboard_ = new devices::KeyboardMouseDevice(this);
+    output_->view()->bridge()->installEventFilter(keyboard_);
+    drill_->mixer()->addDevice(keyboard_);
+    drill_->mixer()->setBurrSizes(options_.burrSizesMm);
+    devices_ = new devices::DeviceMonitor({}, this);
+    connect(devices_, &devices::DeviceMonitor::deviceAdded, this, [this](devices::InputDevice* d) {
+      drill_->mixer()->addDevice(d);
+      if (auto* haptic = qobject_cast<devices::HapticDevice*>(d)) drill_->setHapticDevice(haptic);
+      log(tr("Device connected: %1").arg(d->displayName()));
+    });
+    devices_->start();
+    connect(drill_, &DrillSession::stateUpdated, this, &ImmersiveSession::onState);
+    connect(drill_, &DrillSession::eventLogged, this, &ImmersiveSession::log);
+    connect(drill_, &DrillSession::recordingError, this, [this](const QString& m) { status_ = m; });
+    connect(drill_->mixer(), &devices::InputMixer::commandDeviceLost, this, [this](const QString& m) {
+      status_ = tr("Drill stopped: %1").arg(m);
+    });
+  }
+  drill_->setRecording(options_.recordFolder, options_.participant);
+  QString why;
+  if (!drill_->start(&why)) {
+    if (error) *error = why;
+    return false;
+  }
+  drill_->setBurr(options_.burr);
+  if (drill_->recording()) recordingClock_.start();
+  output_->view()->bridge()->setFocus();
+  return true;
+}
+
+void ImmersiveSession::onFrame() {
+  ++frames_;
+  if (frameClock_.elapsed() >= 500) {
+    frameHz_ = (frames_ - framesAtLastRate_) * 1000.0 / double(frameClock_.restart());
+    framesAtLastRate_ = frames_;
+  }
+  if (options_.frames > 0 && frames_ >= options_.frames) QTimer::singleShot(0, this, [this] { finish(0); });
+}
+
+void ImmersiveSession::onState() {
+  const sim::DrillState& s = drill_->state();
+  View3DWidget* v = output_->view();
+  v->setDrill(s.burr.position, s.burr.axis(), s.burrSpec.diameterMm, s.burrSpec.type == sim::BurrType::Diamond,
+              s.drillOn && s.speed > 0, !drill_->warningText().isEmpty());
+  drill_->mixer()->setMotionFrame(cameraFrame(v->renderer()->GetActiveCamera()));
+  updateHud();
+}
+
+void ImmersiveSession::updateHud() {
+  if (!hud_ || !drill_) return;
+  const sim::DrillState& s = drill_->state();
+  HudState h;
+  h.burr = QString::fromStdString(sim::burrLabel(drill_->active() ? s.burrSpec : options_.burr));
+  h.speed = s.drillOn ? s.speed : drill_->mixer()->defaultSpeed();
+  h.drillOn = s.drillOn;
+  h.recording = drill_->recording();
+  h.recordingS = h.recording ? recordingClock_.elapsed() / 1000.0 : 0.0;
+  h.warning = drill_->warningText();
+  h.status = status_;
+  hud_->update(h);
+}
+
+void ImmersiveSession::onMessage(const QJsonObject& message) {
+  const QString type = message.value("type").toString();
+  if (type == "welcome") {
+    welcomed_ = true;
+  } else if (type == "error") {
+    log(tr("The workstation refused the connection: %1").arg(message.value("message").toString()));
+    control_->close();
+  } else if (type == "command") {
+    handleCommand(message);
+  }
+}
+
+void ImmersiveSession::handleCommand(const QJsonObject& c) {
+  const int id = c.value("id").toInt();
+  const QString command = c.value("command").toString();
+  auto reply = [&](bool ok, const QString& text) {
+    if (control_) control_->send(replyMessage(id, ok, text));
+    log(text);
+  };
+  if (command == command::kStop) {
+    reply(true, tr("Ending the session."));
+    QTimer::singleShot(0, this, [this] { finish(0); });
+  } else if (command == command::kReset) {
+    drill_->resetAnatomy();
+    reply(true, tr("Anatomy reset."));
+  } else if (command == command::kUndo) {
+    drill_->undoStroke();
+    reply(true, tr("Last stroke undone."));
+  } else if (command == command::kBurr) {
+    sim::Burr b;
+    b.diameterMm = c.value("burr_mm").toDouble();
+    const auto type = sim::parseBurrType(c.value("burr_type").toString("cutting").toStdString());
+    bool inSet = false;
+    for (double s : options_.burrSizesMm) inSet = inSet || std::abs(s - b.diameterMm) < 1e-9;
+    if (!type || !inSet) return reply(false, tr("No such burr in this session's set: %1 mm %2")
+                                                 .arg(b.diameterMm).arg(c.value("burr_type").toString()));
+    b.type = *type;
+    drill_->setBurr(b);
+    reply(true, tr("Burr: %1").arg(QString::fromStdString(sim::burrLabel(b))));
+  } else if (command == command::kStopRecording) {
+    if (!drill_->recording()) return reply(true, tr("Not recording."));
+    drill_->stopRecording();
+    options_.recordFolder.clear();
+    reply(true, tr("Recording closed: %1").arg(drill_->recordedFiles().join(", ")));
+  } else if (command == command::kStartRecording) {
+    if (drill_->recording()) return reply(true, tr("Already recording."));
+    const QString folder = c.value("folder").toString(options_.recordFolder);
+    if (folder.isEmpty()) return reply(false, tr("start_recording needs a folder"));
+    options_.recordFolder = folder;
+    if (c.contains("participant")) options_.participant = c.value("participant").toString();
+    // A recording starts on the intact anatomy (its replay must be exact): a new trial.
+    drill_->stop();
+    document_->activeDataset()->occupancy.reset();
+    QString error;
+    if (!startDrilling(&error)) return reply(false, tr("Could not start the recorded trial: %1").arg(error));
+    reply(true, tr("New recorded trial on the intact anatomy, recording to %1").arg(folder));
+  } else {
+    reply(false, tr("Unknown command '%1' (protocol %2)").arg(command).arg(kProtocolVersion));
+  }
+}
+
+void ImmersiveSession::sendHeartbeat() {
+  updateHud();
+  if (!control_ || !control_->connected() || !drill_) return;
+  const sim::DrillState& s = drill_->state();
+  QJsonArray files;
+  for (const QString& f : drill_->recordedFiles()) files.append(f);
+  control_->send({{"type", "heartbeat"},
+                  {"seq", ++heartbeatSeq_},
+                  {"time_s", clock_.elapsed() / 1000.0},
+                  {"frame_hz", frameHz_},
+                  {"frames", frames_},
+                  {"haptic_hz", drill_->tickRateHz()},
+                  {"worst_tick_us", drill_->worstTickMicros()},
+                  {"drill_on", s.drillOn},
+                  {"burr", QString::fromStdString(sim::burrLabel(s.burrSpec))},
+                  {"recording", drill_->recording()},
+                  {"recording_bytes", drill_->recordingBytes()},
+                  {"recording_files", files},
+                  {"warning", drill_->warningText()},
+                  {"status", status_}});
+}
+
+void ImmersiveSession::log(const QString& text) {
+  std::cerr << "fivrs-session: " << text.toStdString() << std::endl;
+  if (control_ && control_->connected()) control_->send(logMessage(text));
+  emit logged(text);
+}
+
+void ImmersiveSession::finish(int exitCode) {
+  if (finishing_) return;
+  finishing_ = true;
+  frameTimer_.stop();
+  heartbeatTimer_.stop();
+  durationTimer_.stop();
+  if (output_ && !options_.screenshot.isEmpty()) {
+    const QImage frame = output_->grabFrame();
+    if (frame.isNull() || !frame.save(options_.screenshot)) {
+      log(tr("Cannot write the screenshot '%1': check the folder exists and is writable.").arg(options_.screenshot));
+      exitCode = exitCode ? exitCode : 2;
+    }
+  }
+  QStringList files;
+  if (drill_) {
+    drill_->stop();  // closes the recording
+    files = drill_->recordedFiles();
+  }
+  if (control_ && control_->connected()) {
+    control_->send({{"type", "bye"}, {"files", QJsonArray::fromStringList(files)}});
+    control_->close();
+  }
+  emit finished(exitCode);
+}
+
+}  // namespace fivrs::session

@@ -1,0 +1,85 @@
+#pragma once
+// fivrs-session's controller: the anatomy, its output (a desktop window or the HMD's
+// side-by-side lens-corrected frame), the drilling loop and devices (the workstation's own
+// DrillSession), the HUD, the recording, and the supervision connection to the workstation.
+#include <QElapsedTimer>
+#include <QJsonObject>
+#include <QObject>
+#include <QPointer>
+#include <QTimer>
+#include <memory>
+
+#include "SessionOptions.h"
+
+class QWidget;
+
+namespace fivrs {
+class Document;
+class DrillSession;
+class View3DWidget;
+namespace devices {
+class DeviceMonitor;
+class KeyboardMouseDevice;
+}
+}  // namespace fivrs
+
+namespace fivrs::session {
+
+class ControlChannel;
+class SessionHud;
+class SessionOutput;
+
+class ImmersiveSession : public QObject {
+  Q_OBJECT
+ public:
+  explicit ImmersiveSession(SessionOptions options, QObject* parent = nullptr);
+  ~ImmersiveSession() override;
+
+  // Connects to the workstation (when supervised), loads the anatomy, opens the output and
+  // starts drilling (recording when asked). False with what went wrong in *error.
+  bool start(QString* error);
+  // Ends the session: drilling stops, the recording is closed, the screenshot saved, the
+  // workstation told; then finished(exitCode). Safe to call more than once.
+  void finish(int exitCode);
+
+  View3DWidget* view() const;
+  DrillSession* drill() const { return drill_; }
+  int framesPresented() const { return frames_; }
+  double frameRateHz() const { return frameHz_; }
+  const SessionOptions& options() const { return options_; }
+
+ signals:
+  void finished(int exitCode);
+  void logged(const QString& text);
+
+ private:
+  bool connectControl(QString* error);
+  bool loadAnatomy(QString* error);
+  bool startDrilling(QString* error);
+  void onFrame();
+  void onState();
+  void onMessage(const QJsonObject& message);
+  void handleCommand(const QJsonObject& command);
+  void sendHeartbeat();
+  void updateHud();
+  void log(const QString& text);
+
+  SessionOptions options_;
+  std::unique_ptr<Document> document_;
+  std::unique_ptr<SessionOutput> output_;
+  std::unique_ptr<SessionHud> hud_;
+  DrillSession* drill_ = nullptr;
+  devices::KeyboardMouseDevice* keyboard_ = nullptr;
+  devices::DeviceMonitor* devices_ = nullptr;
+  ControlChannel* control_ = nullptr;
+  bool welcomed_ = false;
+  QTimer frameTimer_, heartbeatTimer_, durationTimer_;
+  QElapsedTimer clock_, frameClock_, recordingClock_;
+  int frames_ = 0, framesAtLastRate_ = 0;
+  double frameHz_ = 0.0;
+  qint64 heartbeatSeq_ = 0;
+  QString status_;
+  bool finishing_ = false;
+};
+
+}  // namespace fivrs::session
