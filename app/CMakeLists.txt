@@ -20,7 +20,8 @@ add_library(fivrs_app STATIC
   MainWindowDrilling.cpp CameraFrame.cpp CameraFrame.h
   MetricsDock.cpp MetricsDock.h MetricsCharts.cpp MetricsCharts.h
   ReplayCarver.cpp ReplayCarver.h ReplayModel.cpp ReplayModel.h ForcePlot.cpp ForcePlot.h
-  RecordingsDock.cpp RecordingsDock.h RecordingsDockOpen.cpp)
+  RecordingsDock.cpp RecordingsDock.h RecordingsDockOpen.cpp
+  SessionSupervisor.cpp SessionSupervisor.h SessionDock.cpp SessionDock.h)
 target_link_libraries(fivrs_app PUBLIC fivrs_io fivrs_widgets fivrs_sim fivrs_devices fivrs_io_replay Qt6::Multimedia)
 target_link_libraries(fivrs_app PUBLIC Qt6::Charts)
 target_compile_definitions(fivrs_app PRIVATE
@@ -29,16 +30,17 @@ target_compile_definitions(fivrs_app PRIVATE
   FIVRS_DCMTK_VERSION="${DCMTK_VERSION}"
   FIVRS_HDF5_VERSION="${HDF5_VERSION}")
 
-# The supervision protocol between the workstation and fivrs-session (local socket).
+# The supervision protocol between the workstation and fivrs-session (local socket), and the
+# session's command line, which the workstation launches it with.
 find_package(Qt6 6.4 REQUIRED COMPONENTS Network)
 add_library(fivrs_session_control STATIC
-  session/ControlProtocol.cpp session/ControlProtocol.h session/ControlChannel.cpp session/ControlChannel.h)
-target_link_libraries(fivrs_session_control PUBLIC Qt6::Core Qt6::Network)
+  session/ControlProtocol.cpp session/ControlProtocol.h session/ControlChannel.cpp session/ControlChannel.h
+  session/SessionOptions.cpp session/SessionOptions.h)
+target_link_libraries(fivrs_session_control PUBLIC Qt6::Core Qt6::Network fivrs_sim)
 target_link_libraries(fivrs_app PUBLIC fivrs_session_control)
 
 # fivrs-session: the immersive session process on the same drilling, rendering and recording code.
 add_library(fivrs_session STATIC
-  session/SessionOptions.cpp session/SessionOptions.h
   session/SessionHud.cpp session/SessionHud.h
   session/SessionOutput.cpp session/SessionOutput.h
   session/ImmersiveSession.cpp session/ImmersiveSession.h)

@@ -32,7 +32,7 @@ namespace fivrs {
 
 namespace {
 constexpr int kMaxRecent = 10;
-constexpr int kLayoutVersion = 3;  // bump when dock names change, so old layouts are ignored
+constexpr int kLayoutVersion = 4;  // bump when dock names change, so old layouts are ignored
 
 QDockWidget* makeDock(QMainWindow* window, const QString& title, const QString& name, QWidget* content) {
   auto* dock = new QDockWidget(title, window);
@@ -99,6 +99,7 @@ void MainWindow::buildDocks() {
   QDockWidget* dDevices = makeDock(this, tr("Devices"), "dock-devices", drilling.devices);
   QDockWidget* dMetrics = makeDock(this, tr("Metrics"), "dock-metrics", drilling.metrics);
   QDockWidget* dRecordings = makeDock(this, tr("Recordings"), "dock-recordings", drilling.recordings);
+  QDockWidget* dSession = makeDock(this, tr("Session"), "dock-session", drilling.session);
 
   // Slicer's "four-up": 3D top left, axial top right, coronal bottom left, sagittal bottom
   // right; panels on the left.
@@ -117,6 +118,8 @@ void MainWindow::buildDocks() {
   // A replay is watched in the 3D view: its dock sits with the panels, not over the view.
   addDockWidget(Qt::LeftDockWidgetArea, dRecordings);
   tabifyDockWidget(dSeg, dRecordings);
+  addDockWidget(Qt::LeftDockWidgetArea, dSession);
+  tabifyDockWidget(dSeg, dSession);
   dSeg->raise();
   dSeg->raise();
   addDockWidget(Qt::RightDockWidgetArea, d3);

@@ -70,12 +70,13 @@ class MainWindow : public QMainWindow {
   void buildDocks();
   // The drilling session, its sound, the keyboard as a device and the Drill dock's content
   // (MainWindowDrilling.cpp).
-  // The content of the docks drilling brings: Drill, Devices, Metrics.
+  // The content of the docks drilling brings: Drill, Devices, Metrics, Recordings, Session.
   struct DrillingPanels {
     QWidget* drill;
     QWidget* devices;
     QWidget* metrics;
     QWidget* recordings;
+    QWidget* session;  // the immersive session's launcher and monitor
   };
   DrillingPanels buildDrilling();
   // Reads a recording and adds its skill metrics to the Metrics dock; false with *error.

@@ -16,6 +16,8 @@
 #include "DrillSoundPlayer.h"
 #include "MetricsDock.h"
 #include "RecordingsDock.h"
+#include "SessionDock.h"
+#include "SessionSupervisor.h"
 #include "io/recording/RecordingMetrics.h"
 #include "io/recording/SessionReader.h"
 #include "MainWindow.h"
@@ -99,7 +101,17 @@ MainWindow::DrillingPanels MainWindow::buildDrilling() {
   connect(recordings_, &RecordingsDock::warningChanged, this, [this](const QString& t) {
     for (SliceView* v : slices_) v->setOverlayText(t);
   });
-  return {dock, devicesPanel, metrics_, recordings_};
+  // The immersive session runs as its own process; its recordings land in the Metrics dock too.
+  auto* supervisor = new SessionSupervisor(this);
+  connect(supervisor, &SessionSupervisor::stateChanged, this, [this, supervisor](SessionSupervisor::State state) {
+    if (supervisor->running() || supervisor->recordingFiles().isEmpty()) return;
+    statusBar()->showMessage(tr("Immersive session: %1").arg(SessionSupervisor::stateText(state)), 8000);
+    QString error;
+    if (!addRecordingToMetrics(supervisor->recordingFiles().front(), &error))
+      statusBar()->showMessage(tr("Metrics: %1").arg(error), 8000);
+  });
+  auto* sessionDock = new SessionDock(document_.get(), supervisor, this);
+  return {dock, devicesPanel, metrics_, recordings_, sessionDock};
 }
 
 bool MainWindow::addRecordingToMetrics(const QString& path, QString* error) {

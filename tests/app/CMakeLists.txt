@@ -13,3 +13,9 @@ fivrs_add_test(test_metrics_dock SOURCES test_metrics_dock.cpp LIBS fivrs_app GU
 # Replay: the incremental carving against removedMaskAt, headless; the Recordings dock under Xvfb.
 fivrs_add_test(test_replay_model SOURCES test_replay_model.cpp LIBS fivrs_app)
 fivrs_add_test(test_recordings_dock SOURCES test_recordings_dock.cpp LIBS fivrs_app GUI)
+# The immersive session: protocol, command line and HUD headless; the process under supervision
+# (window and HMD outputs, crash and hang detection) under Xvfb.
+fivrs_add_test(test_session_protocol SOURCES session/test_session_protocol.cpp LIBS fivrs_session)
+fivrs_add_test(test_session_supervisor SOURCES session/test_session_supervisor.cpp LIBS fivrs_app GUI)
+target_compile_definitions(test_session_supervisor PRIVATE FIVRS_SESSION_BIN="$<TARGET_FILE:fivrs-session>")
+add_dependencies(test_session_supervisor fivrs-session)
