@@ -187,6 +187,8 @@ void SessionSupervisor::onMessage(const QJsonObject& m) {
 
 void SessionSupervisor::watchdog() {
   if (!process_ || process_->state() == QProcess::NotRunning) return;
+  // Ending: the session closes its recording without heartbeats; the kill timer bounds it.
+  if (state_ == State::Stopping) return;
   const bool startingUp = !heard_ && state_ == State::Starting;
   const qint64 silent = sinceMessage_.elapsed();
   if (startingUp ? sinceStart_.elapsed() < startupTimeoutMs_ : silent < session::kHungAfterMs) return;

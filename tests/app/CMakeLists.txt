@@ -19,3 +19,6 @@ fivrs_add_test(test_session_protocol SOURCES session/test_session_protocol.cpp L
 fivrs_add_test(test_session_supervisor SOURCES session/test_session_supervisor.cpp LIBS fivrs_app GUI)
 target_compile_definitions(test_session_supervisor PRIVATE FIVRS_SESSION_BIN="$<TARGET_FILE:fivrs-session>")
 add_dependencies(test_session_supervisor fivrs-session)
+fivrs_add_test(test_session_dock SOURCES session/test_session_dock.cpp LIBS fivrs_app GUI)
+target_compile_definitions(test_session_dock PRIVATE FIVRS_SESSION_BIN="$<TARGET_FILE:fivrs-session>")
+add_dependencies(test_session_dock fivrs-session)
