@@ -43,10 +43,14 @@ target_link_libraries(fivrs_app PUBLIC fivrs_session_control)
 add_library(fivrs_session STATIC
   session/SessionHud.cpp session/SessionHud.h
   session/SessionOutput.cpp session/SessionOutput.h
-  session/ImmersiveSession.cpp session/ImmersiveSession.h)
-target_link_libraries(fivrs_session PUBLIC fivrs_app)
+  session/ImmersiveSession.cpp session/ImmersiveSession.h
+  session/CalibrationSequence.cpp session/CalibrationSequence.h
+  session/EyeTrackingSession.cpp session/EyeTrackingSession.h)
+target_link_libraries(fivrs_session PUBLIC fivrs_app fivrs_eyetracking)
 add_executable(fivrs-session session/main.cpp)
 target_link_libraries(fivrs-session PRIVATE fivrs_session)
+# Loaded at run time from build/plugins (--eye-tracker pupil://...): built with the session.
+add_dependencies(fivrs-session fivrs_eyetracker_pupil)
 target_compile_definitions(fivrs-session PRIVATE FIVRS_VERSION="${PROJECT_VERSION}")
 
 add_executable(fivrs main.cpp)

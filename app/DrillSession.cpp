@@ -4,6 +4,7 @@
 #include <QElapsedTimer>
 #include <QFileInfo>
 #include <QThread>
+#include <chrono>
 #include <cmath>
 #include <limits>
 
@@ -67,6 +68,8 @@ bool DrillSession::start(QString* error) {
   mixer_->setBurr(sim_->state().burrSpec);
   mixer_->start();
   thread_ = std::make_unique<sim::SimulationThread>(*sim_);
+  // The loop ticks on a steady clock from here: the session clock for eye-tracker samples.
+  clockOrigin_->store(std::chrono::steady_clock::now().time_since_epoch().count());
   thread_->start(
       [this, staleTicks = uint64_t(0.25 * params_.rateHz), lastFresh = uint64_t(0)](
           uint64_t tick, double, sim::DrillInput& in, sim::Burr&) mutable {
@@ -102,6 +105,23 @@ void DrillSession::stop() {
   emit warningChanged(QString());
   emit activeChanged(false);
   emit eventLogged(tr("Drilling session stopped."));
+}
+
+void DrillSession::recordCameraFrame(CameraFrame frame) {
+  if (recorder_ && cameraWidth_ > 0) recorder_->cameraInput().push(std::move(frame));
+}
+
+sim::GazeQueue* DrillSession::gazeInput() const {
+  return recorder_ && recordGaze_ ? &recorder_->gazeInput() : nullptr;
+}
+
+std::function<double()> DrillSession::sessionClock() const {
+  return [origin = clockOrigin_] {
+    const int64_t o = origin->load();
+    if (o < 0) return -1.0;
+    const auto now = std::chrono::steady_clock::now().time_since_epoch().count();
+    return double(now - o) * double(std::chrono::steady_clock::period::num) / double(std::chrono::steady_clock::period::den);
+  };
 }
 
 void DrillSession::stopRecording() {
@@ -158,6 +178,9 @@ bool DrillSession::startRecorder() {
   recording::RecorderOptions ro;
   ro.folder = recordFolder_.toStdString();
   ro.initialBurr = sim_->state().burrSpec;
+  ro.gaze = recordGaze_;
+  ro.cameraWidth = cameraWidth_;
+  ro.cameraHeight = cameraHeight_;
   // Called on the recorder thread: hand the message to the GUI thread.
   ro.onError = [this](const std::string& e) {
     const QString message = tr("Recording stopped: %1 (drilling goes on)").arg(QString::fromStdString(e));
@@ -223,6 +246,15 @@ void DrillSession::undoStroke() {
   if (!thread_) return;
   sim::SimulationCommand c;
   c.kind = sim::SimulationCommand::Kind::UndoStroke;
+  thread_->post(c);
+}
+
+void DrillSession::noteEvent(sim::SimEventKind kind, double value) {
+  if (!thread_) return;
+  sim::SimulationCommand c;
+  c.kind = sim::SimulationCommand::Kind::Note;
+  c.event.kind = kind;
+  c.event.value = value;
   thread_->post(c);
 }
 

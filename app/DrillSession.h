@@ -8,9 +8,11 @@
 #include <QStringList>
 #include <QTimer>
 #include <atomic>
+#include <functional>
 #include <memory>
 #include <vector>
 
+#include "core/CameraFrame.h"
 #include "core/Dataset.h"
 #include "sim/DrillInput.h"
 #include "sim/DrillParameters.h"
@@ -26,6 +28,7 @@ class HapticDevice;
 class InputMixer;
 }
 namespace recording { class SessionRecorder; }
+namespace sim { class GazeQueue; }
 namespace sim {
 class DrillSimulation;
 class SimulationChannel;
@@ -56,6 +59,17 @@ class DrillSession : public QObject {
   // at start(); an empty folder turns recording off.
   void setRecording(const QString& folder, const QString& participant);
   QString recordingFolder() const { return recordFolder_; }
+  // Give the next recordings /gaze_data (an eye tracker is used); takes effect at start().
+  void setRecordGaze(bool on) { recordGaze_ = on; }
+  // Give the next recordings /vision_data with frames of this size (0: no cameras).
+  void setRecordCameras(int width, int height) { cameraWidth_ = width, cameraHeight_ = height; }
+  // Hands a camera frame to the recording (dropped, and counted by it, when not recording).
+  void recordCameraFrame(CameraFrame frame);
+  // Where eye-tracker samples go to be recorded; null when not recording or without gaze.
+  sim::GazeQueue* gazeInput() const;
+  // Seconds since this session's simulation started: its clock (the recording's), readable
+  // from any thread; -1 before the first start.
+  std::function<double()> sessionClock() const;
   bool recording() const { return recorder_ != nullptr; }
   // Ends the running session's recording (files closed cleanly) while drilling goes on. A new
   // recording starts with the next start(): a recording always begins on the intact anatomy, so
@@ -71,6 +85,8 @@ class DrillSession : public QObject {
   void setParameters(const sim::DrillParameters& parameters);
   const sim::DrillParameters& parameters() const { return params_; }
   void undoStroke();
+  // Records a session event (eye-tracker calibration...) on the simulation clock.
+  void noteEvent(sim::SimEventKind kind, double value = 0.0);
   void resetAnatomy();
 
   // The anatomy as drilled so far: the segmentation with every removed voxel cleared (from the
@@ -109,6 +125,9 @@ class DrillSession : public QObject {
   QString recordFolder_, participant_ = QStringLiteral("anonymous");
   QStringList lastFiles_;
   bool startRecorder();
+  bool recordGaze_ = false;
+  int cameraWidth_ = 0, cameraHeight_ = 0;
+  std::shared_ptr<std::atomic<int64_t>> clockOrigin_ = std::make_shared<std::atomic<int64_t>>(-1);
   void closeRecorder();
   sim::LatestValue<sim::DrillInput> input_;
   devices::InputMixer* mixer_ = nullptr;

@@ -14,6 +14,7 @@
 #include <QTabWidget>
 #include <QTableWidget>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <cmath>
 #include <functional>
 
@@ -92,6 +93,15 @@ std::vector<SummaryRow> summaryRows(const std::vector<MetricsSession>& sessions)
                         if (QString::fromStdString(b.first) == label) return fixed(100 * b.second, 0);
                       return fixed(0, 0);
                     }});
+  // Eye tracking, when a session has it ("–" for the sessions without).
+  if (std::any_of(sessions.begin(), sessions.end(), [](const MetricsSession& s) { return bool(s.metrics.gaze); })) {
+    const auto gaze = [](std::function<QString(const sim::GazeMetrics&)> f) {
+      return [f](const M& m) { return m.gaze ? f(*m.gaze) : QStringLiteral("–"); };
+    };
+    rows.push_back({QObject::tr("Fixations"), gaze([](const sim::GazeMetrics& g) { return QString::number(g.fixations.size()); })});
+    rows.push_back({QObject::tr("Mean fixation (s)"), gaze([](const sim::GazeMetrics& g) { return fixed(g.meanFixationS(), 2); })});
+    rows.push_back({QObject::tr("Blinks"), gaze([](const sim::GazeMetrics& g) { return QString::number(g.blinks.size()); })});
+  }
   return rows;
 }
 

@@ -56,6 +56,10 @@ QString describeEvent(const recording::RecordedEvent& e) {
   if (k == "device_connected") return RecordingsDock::tr("Device connected");
   if (k == "clutch_on") return RecordingsDock::tr("Clutch pressed");
   if (k == "clutch_off") return RecordingsDock::tr("Clutch released");
+  if (k == "eye_calibration_start") return RecordingsDock::tr("Eye-tracker calibration started");
+  if (k == "eye_calibration_result") return RecordingsDock::tr("Eye-tracker validation: %1").arg(v);
+  if (k == "eye_tracker_connected") return RecordingsDock::tr("Eye tracker connected");
+  if (k == "eye_tracker_lost") return RecordingsDock::tr("Eye tracker lost");
   return v.isEmpty() ? QString::fromStdString(k) : QString::fromStdString(k) + ": " + v;
 }
 

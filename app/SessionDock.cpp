@@ -71,6 +71,10 @@ SessionDock::SessionDock(Document* document, SessionSupervisor* supervisor, QWid
   recordRow->addWidget(folder_, 1);
   recordRow->addWidget(browse);
   form->addRow(tr("Recording"), recordRow);
+  cameras_ = new QCheckBox(tr("Record the cameras at 10 Hz (stereo pair, segmentation, depth)"));
+  cameras_->setToolTip(tr("Rendered offscreen into the recording's vision_data: costs frame rate on a slow GPU"));
+  form->addRow(QString(), cameras_);
+  connect(record_, &QCheckBox::toggled, cameras_, &QCheckBox::setEnabled);
   eyeTracker_ = new QLineEdit;
   eyeTracker_->setPlaceholderText(tr("none, or pupil://127.0.0.1:50020"));
   form->addRow(tr("Eye tracker"), eyeTracker_);
@@ -196,6 +200,7 @@ std::optional<session::SessionOptions> SessionDock::options(QString* error) cons
   if (record_->isChecked()) {
     if (folder_->text().trimmed().isEmpty()) return fail(tr("Choose a recording folder, or untick Record."));
     o.recordFolder = folder_->text().trimmed();
+    if (cameras_->isChecked()) o.camerasHz = 10.0;
   }
   o.eyeTracker = eyeTracker_->text().trimmed();
   return o;

@@ -58,6 +58,7 @@ class SessionDock : public QWidget {
   QComboBox* screen_;
   QComboBox* profile_;
   QCheckBox* record_;
+  QCheckBox* cameras_;
   QLineEdit* folder_;
   QLineEdit* eyeTracker_;
   QPushButton* start_;

@@ -5,5 +5,6 @@ add_library(fivrs_sim STATIC
   MaterialGrid.cpp SphereShell.cpp BurrContact.cpp ShaftCollision.cpp CriticalProximity.cpp
   StrokeHistory.cpp DrillSimulation.cpp SimulationThread.cpp Scenario.cpp ScenarioRunner.cpp OccupancyMirror.cpp
   DrillSoundSynth.cpp
-  SessionMetrics.cpp MotionAnalysis.cpp MetricsExport.cpp)
+  SessionMetrics.cpp MotionAnalysis.cpp MetricsExport.cpp
+  GazeAnalysis.cpp GazeExport.cpp)
 target_link_libraries(fivrs_sim PUBLIC fivrs_core Threads::Threads PRIVATE nlohmann_json::nlohmann_json)

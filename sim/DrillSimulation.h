@@ -32,6 +32,8 @@ class DrillSimulation : private MaterialChangeSink {
   void subscribe(std::shared_ptr<SimulationChannel> channel) { publisher_.subscribe(std::move(channel)); }
   // Between ticks only (SimulationThread's Unsubscribe command while it runs).
   void unsubscribe(const std::shared_ptr<SimulationChannel>& channel) { publisher_.unsubscribe(channel); }
+  // Publishes an event of the session's at the current simulation time (between ticks).
+  void note(SimEventKind kind, double value) { publishEvent(kind, -1, value); }
   void setBackpressure(Backpressure mode) { publisher_.setBackpressure(mode); }
 
   // One haptic tick (1 / rateHz seconds of simulation time).

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
+#include "GazeExport.h"
 #include "SessionMetrics.h"
 
 namespace fivrs::sim {
@@ -58,6 +59,7 @@ Json metricsJson(const SessionMetrics& m) {
   Json burrs = Json::object();
   for (const auto& [label, f] : m.burrTimeFractions) burrs[label] = f;
   j["burr_time_fractions"] = burrs;
+  if (m.gaze) j["gaze"] = gazeJson(*m.gaze);
   return j;
 }
 
@@ -98,6 +100,8 @@ Rows summaryRows(const SessionMetrics& m) {
     rows.emplace_back("removed_mm3:" + r.name, num(r.volumeMm3));
   }
   for (const auto& [label, f] : m.burrTimeFractions) rows.emplace_back("burr_fraction:" + label, num(f));
+  if (m.gaze)
+    for (auto& row : gazeSummaryRows(*m.gaze, num)) rows.push_back(std::move(row));
   return rows;
 }
 

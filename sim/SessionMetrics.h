@@ -24,11 +24,13 @@
 // - force-to-axis angle: angle between the force and the drill axis of the nearest pose,
 //   folded to 0..90 degrees (along the axis either way: 0, perpendicular: 90).
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "Burr.h"
+#include "GazeAnalysis.h"
 #include "Pose.h"
 
 namespace fivrs::sim {
@@ -50,6 +52,11 @@ struct MetricsInput {
   std::vector<bool> segmentCritical;
   double voxelVolumeMm3 = 1.0;
   std::size_t warnings = 0;  // critical-structure warnings entered
+  // Eye tracking (empty without a tracker), session clock. gazeSegment says which segment
+  // (index into segmentNames) a gaze point looks at; empty without a segmentation camera.
+  std::vector<GazeSample> gaze;
+  std::vector<PupilSample> pupil;
+  GazeSegmentFunction gazeSegment;
 };
 
 struct MetricsOptions {
@@ -61,6 +68,7 @@ struct MetricsOptions {
   double minStdDeg = 5.0;       // floor of the std: a path of uniform curvature has no pivots
   double minCurvatureSpeedMmS = 0.5;  // slower samples are left out of curvature
   double contactForceN = 1e-3;  // weaker force samples are "no contact" (mean force, angle)
+  GazeAnalysisOptions gaze;     // fixations, blinks (GazeAnalysis.h)
 };
 
 struct StrokeMetrics {
@@ -99,6 +107,7 @@ struct SessionMetrics {
   long long criticalViolations = 0;  // voxels removed from critical segments (undo keeps them)
   std::size_t warnings = 0;
   std::vector<std::pair<std::string, double>> burrTimeFractions;  // "4 mm cutting" -> 0..1
+  std::optional<GazeMetrics> gaze;  // when the input has gaze or pupil samples
 
   std::size_t strokeCount() const { return strokes.size(); }
   // The INTERFACES.md `fivrs-cli metrics --json` object (nlohmann ordered, `indent` as dump()).

@@ -16,6 +16,10 @@ const char* simEventKindName(SimEventKind kind) {
     case SimEventKind::DeviceConnected: return "device_connected";
     case SimEventKind::ClutchOn: return "clutch_on";
     case SimEventKind::ClutchOff: return "clutch_off";
+    case SimEventKind::EyeCalibrationStart: return "eye_calibration_start";
+    case SimEventKind::EyeCalibrationResult: return "eye_calibration_result";
+    case SimEventKind::EyeTrackerConnected: return "eye_tracker_connected";
+    case SimEventKind::EyeTrackerLost: return "eye_tracker_lost";
   }
   return "unknown";
 }

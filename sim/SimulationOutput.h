@@ -67,6 +67,12 @@ enum class SimEventKind : uint8_t {
   DeviceConnected,
   ClutchOn,
   ClutchOff,
+  // Noted by the session (SimulationCommand::Note), so they land on the simulation clock in the
+  // recording with everything else.
+  EyeCalibrationStart,
+  EyeCalibrationResult,  // value = validation accuracy, mean angular error in degrees
+  EyeTrackerConnected,
+  EyeTrackerLost,
 };
 
 // The recording's events/kind spelling: "drill_on", "warning_enter"...

@@ -34,6 +34,7 @@ void SimulationThread::applyCommands() {
       case SimulationCommand::Kind::UndoStroke: sim_.undoLastStroke(); break;
       case SimulationCommand::Kind::Reset: sim_.reset(); break;
       case SimulationCommand::Kind::Unsubscribe: sim_.unsubscribe(c.channel); break;
+      case SimulationCommand::Kind::Note: sim_.note(c.event.kind, c.event.value); break;
     }
   }
 }

@@ -16,9 +16,12 @@ namespace fivrs::sim {
 struct SimulationCommand {
   // Unsubscribe detaches `channel` between ticks (a recording stopped while drilling goes on);
   // the channel says when it is detached (SimulationChannel::subscribed()).
-  enum class Kind : uint8_t { SetBurr, SetParameters, UndoStroke, Reset, Unsubscribe } kind = Kind::SetBurr;
+  // Note publishes `event` (kind, value) at the simulation's time (session events: eye-tracker
+  // calibration...).
+  enum class Kind : uint8_t { SetBurr, SetParameters, UndoStroke, Reset, Unsubscribe, Note } kind = Kind::SetBurr;
   Burr burr;
   DrillParameters parameters;
+  SimEvent event;
   std::shared_ptr<SimulationChannel> channel;
 };
 

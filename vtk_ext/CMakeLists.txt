@@ -6,7 +6,8 @@ set(FIVRS_SHADER_SOURCES
   ${FIVRS_SOURCE_DIR}/resources/shaders/volume_dec.glsl
   ${FIVRS_SOURCE_DIR}/resources/shaders/volume_march.glsl
   ${FIVRS_SOURCE_DIR}/resources/shaders/volume_init.glsl
-  ${FIVRS_SOURCE_DIR}/resources/shaders/volume_impl.glsl)
+  ${FIVRS_SOURCE_DIR}/resources/shaders/volume_impl.glsl
+  ${FIVRS_SOURCE_DIR}/resources/shaders/hmd_distortion.glsl)
 set(FIVRS_SHADER_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/vtk_ext/ShaderSources.h)
 add_custom_command(
   OUTPUT ${FIVRS_SHADER_HEADER}
@@ -28,7 +29,12 @@ add_library(fivrs_vtk STATIC
   IsoSurfaceShader.cpp
   VolumeScene.cpp
   OffscreenRenderer.cpp
+  RecordingCameras.cpp
   DrillActor.cpp
+  HeadsetProfile.cpp
+  LensDistortion.cpp
+  StereoRig.cpp
+  HmdDistortionPass.cpp
   ${FIVRS_SHADER_HEADER})
 target_include_directories(fivrs_vtk PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(fivrs_vtk PUBLIC fivrs_core ${VTK_LIBRARIES}

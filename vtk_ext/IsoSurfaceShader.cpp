@@ -43,6 +43,13 @@ void IsoSurfaceShader::install(vtkVolume* volume) {
   s.setCrop(false, {0, 1, 0, 1, 0, 1}, {2, 2, 2});
   s.setTransfer(effectiveTransfer(RenderSettings{}), -1024, 3071, 1.0, 0.35);
   s.setTool(ToolShadow{});
+  s.setOutput(Output::Shaded);
+}
+
+void IsoSurfaceShader::setOutput(Output output, double depthRangeMm) {
+  vtkUniforms* u = uniforms(volume_);
+  u->SetUniformi("fv_output", int(output));
+  u->SetUniformf("fv_depthRange", float(std::max(depthRangeMm, 1.0)));
 }
 
 void IsoSurfaceShader::setSegments(const std::vector<Segment>& segments) {

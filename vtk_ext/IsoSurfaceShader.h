@@ -51,6 +51,11 @@ class IsoSurfaceShader {
   void setTransfer(const std::vector<TransferPoint>& points, double lo, double hi, double unitMm,
                    double overlay);
   void setTool(const ToolShadow& tool);
+  // What a pixel holds: the shaded picture; each first surface's segment colour, unlit (a
+  // segmentation camera); or its depth along the view axis, packed as
+  // (r * 65536 + g * 256 + b) / (2^24 - 1) * depthRangeMm (0: no surface). Label modes only.
+  enum class Output { Shaded = 0, FlatLabels = 1, Depth = 2 };
+  void setOutput(Output output, double depthRangeMm = 2000.0);
 
   bool perLabelPath() const { return perLabelPath_; }
 

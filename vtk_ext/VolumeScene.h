@@ -57,6 +57,8 @@ class VolumeScene {
   void updateVoxels(const VoxelBox& box);
   // The drill's shadow on the anatomy (LPS mm).
   void setToolShadow(const ToolShadow& tool);
+  // What the pixels hold (the recording cameras' segmentation and depth images); a uniform.
+  void setOutput(IsoSurfaceShader::Output output, double depthRangeMm = 2000.0) { shader_.setOutput(output, depthRangeMm); }
 
   // The prop to add to a renderer; the same object for the scene's whole life.
   vtkVolume* volume() const;

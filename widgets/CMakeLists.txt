@@ -2,6 +2,7 @@
 add_library(fivrs_widgets STATIC
   VtkBridgeWidget.cpp
   View3DWidget.cpp
+  View3DHmd.cpp
   SliceView.cpp
   SegmentsPanel.cpp
   DataPanel.cpp

@@ -35,6 +35,7 @@
 #include <vtkUnsignedCharArray.h>
 #include <vtkVolume.h>
 
+#include "View3DHmd.h"
 #include "VtkBridgeWidget.h"
 #include "vtk_ext/VolumeScene.h"
 
@@ -159,6 +160,7 @@ View3DWidget::View3DWidget(QWidget* parent)
   marker_->SetViewport(0.0, 0.0, 0.2, 0.2);
   marker_->SetEnabled(1);
   marker_->InteractiveOff();
+  hmd_ = std::make_unique<View3DHmd>(bridge_, renderer_, overlay_, marker_, overlayTextActor_);
 
   resetCamera();
 }
@@ -273,6 +275,18 @@ void View3DWidget::setOverlayText(const QString& text) {
   overlayTextActor_->SetVisibility(text.isEmpty() ? 0 : 1);
   render();
 }
+
+void View3DWidget::setHeadset(const HeadsetProfile* profile) {
+  if (profile) hmd_->enable(*profile);
+  else hmd_->disable();
+  render();
+}
+
+const HeadsetProfile* View3DWidget::headset() const { return hmd_->profile(); }
+
+QString View3DWidget::hmdError() const { return QString::fromStdString(hmd_->lastError()); }
+
+HmdDistortionPass* View3DWidget::hmdPass() const { return hmd_->profile() ? hmd_->pass() : nullptr; }
 
 bool View3DWidget::crosshairVisible() const { return crosshair_->GetVisibility() != 0; }
 

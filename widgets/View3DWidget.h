@@ -23,6 +23,9 @@ class vtkTextActor;
 namespace fivrs {
 
 class DrillActor;
+struct HeadsetProfile;
+class HmdDistortionPass;
+class View3DHmd;
 class VolumeScene;
 class VtkBridgeWidget;
 
@@ -70,6 +73,17 @@ class View3DWidget : public QWidget {
   void setOverlayText(const QString& text);
   QString overlayText() const { return overlayText_; }
 
+  // HMD output (View3DHmd.h): with a profile the view shows both eyes side by side, off-axis
+  // stereo from the current camera (the head) and lens-distorted for that headset, the drill and
+  // the overlay text in both eyes; the crosshair and orientation marker are hidden. Null returns
+  // to the normal view. The profile is copied; calling again with another one switches to it.
+  // The camera is not moved. grabRendered() returns the whole side-by-side distorted frame.
+  void setHeadset(const HeadsetProfile* profileOrNull);
+  const HeadsetProfile* headset() const;  // null when not in HMD mode
+  // Why HMD frames currently fall back to the mono view (a clear one-line message); empty if fine.
+  QString hmdError() const;
+  HmdDistortionPass* hmdPass() const;  // null when not in HMD mode
+
   // Schedules a repaint (Qt coalesces them); the frame is done when frameRendered() arrives.
   void render();
   // Renders now and returns the frame (RGB32, device pixels).
@@ -102,6 +116,7 @@ class View3DWidget : public QWidget {
   std::unique_ptr<DrillActor> drill_;
   vtkSmartPointer<vtkTextActor> overlayTextActor_;
   QString overlayText_;
+  std::unique_ptr<View3DHmd> hmd_;
   unsigned long charTag_ = 0, startTag_ = 0;
 };
 

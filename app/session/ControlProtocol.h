@@ -5,7 +5,8 @@
 //   session -> workstation
 //     hello      {protocol, pid, software_version}            first message after connecting
 //     heartbeat  {seq, time_s, frame_hz, haptic_hz, worst_tick_us, drill_on, burr, recording,
-//                 recording_bytes, recording_files, warning, eye_tracker}   every 250 ms
+//                 recording_bytes, recording_files, warning, status, eye_tracker {state,
+//                 message, gaze_samples, calibrating, validation_deg}}         every 250 ms
 //     reply      {id, ok, message}                              to every command
 //     log        {text}                                         what the session's log says
 //     bye        {files}                                        the session ends cleanly
@@ -14,7 +15,7 @@
 //     error      {message}                  and the connection is closed
 //     command    {id, command, ...}         command = start_recording {folder, participant},
 //                                           stop_recording, reset, undo, burr {burr_mm,
-//                                           burr_type}, stop
+//                                           burr_type}, calibrate, stop
 //
 // Heartbeats come from the session's GUI thread, so a hung render loop is as silent as a crash.
 // The protocol version changes when a message's meaning changes; new optional fields do not.
@@ -40,6 +41,7 @@ inline constexpr const char* kReset = "reset";
 inline constexpr const char* kUndo = "undo";
 inline constexpr const char* kBurr = "burr";
 inline constexpr const char* kStop = "stop";
+inline constexpr const char* kCalibrate = "calibrate";  // the eye tracker's calibration sequence
 }  // namespace command
 
 // One message as a line (compact JSON + '\n').

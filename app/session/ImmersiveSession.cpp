@@ -13,6 +13,7 @@
 #include "../CameraFrame.h"
 #include "../DrillSession.h"
 #include "ControlChannel.h"
+#include "EyeTrackingSession.h"
 #include "SessionHud.h"
 #include "SessionOutput.h"
 #include "core/Document.h"
@@ -22,6 +23,7 @@
 #include "devices/KeyboardMouseDevice.h"
 #include "io/DataSource.h"
 #include "widgets/View3DWidget.h"
+#include "vtk_ext/RecordingCameras.h"
 #include "widgets/VtkBridgeWidget.h"
 
 namespace fivrs::session {
@@ -39,7 +41,13 @@ ImmersiveSession::ImmersiveSession(SessionOptions options, QObject* parent)
 }
 
 ImmersiveSession::~ImmersiveSession() {
+  // Children that point into the output and the document go first (QObject would delete them
+  // after the members they use).
+  delete eyes_;
   if (drill_) drill_->stop();
+  delete drill_;
+  hud_.reset();
+  output_.reset();
 }
 
 View3DWidget* ImmersiveSession::view() const { return output_ ? output_->view() : nullptr; }
@@ -49,11 +57,23 @@ bool ImmersiveSession::start(QString* error) {
   output_ = SessionOutput::open(options_, error);
   if (!output_) return false;
   output_->view()->setDataset(document_->activeDataset());
+  output_->onCameraReset();  // setDataset placed the camera
+  if (!output_->note().isEmpty()) log(output_->note());
   connect(document_.get(), &Document::voxelsChanged, output_->view(), &View3DWidget::updateVoxels);
   connect(output_->view(), &View3DWidget::frameRendered, this, &ImmersiveSession::onFrame);
   connect(output_.get(), &SessionOutput::closed, this, [this] { finish(0); });
   hud_ = std::make_unique<SessionHud>(output_->view()->renderer(), output_->hudScale(), output_->hudInset());
   if (!startDrilling(error)) return false;
+  if (!options_.eyeTracker.isEmpty()) {
+    eyes_ = new EyeTrackingSession(drill_, output_->view()->renderer(), this);
+    connect(eyes_, &EyeTrackingSession::logged, this, &ImmersiveSession::log);
+    QString why;
+    if (!eyes_->start(options_.eyeTracker, &why)) {
+      if (error) *error = tr("--eye-tracker %1: %2").arg(options_.eyeTracker, why);
+      return false;
+    }
+  }
+  startCameras();
   updateHud();
   frameClock_.start();
   frameTimer_.start();
@@ -128,6 +148,11 @@ bool ImmersiveSession::startDrilling(QString* error) {
     });
   }
   drill_->setRecording(options_.recordFolder, options_.participant);
+  drill_->setRecordGaze(!options_.eyeTracker.isEmpty());
+  if (options_.camerasHz > 0) {
+    const RecordingCameraOptions cameras;
+    drill_->setRecordCameras(cameras.width, cameras.height);
+  }
   QString why;
   if (!drill_->start(&why)) {
     if (error) *error = why;
@@ -139,8 +164,37 @@ bool ImmersiveSession::startDrilling(QString* error) {
   return true;
 }
 
+void ImmersiveSession::startCameras() {
+  if (options_.camerasHz <= 0) return;
+  cameras_ = std::make_unique<RecordingCameras>();
+  cameras_->setDataset(document_->activeDataset());
+  cameras_->setSettings(output_->view()->renderSettings().get());
+  connect(document_.get(), &Document::voxelsChanged, this, [this](const VoxelBox& box) { cameras_->updateVoxels(box); });
+  cameraTimer_.setInterval(int(1000.0 / options_.camerasHz));
+  connect(&cameraTimer_, &QTimer::timeout, this, &ImmersiveSession::captureCameras);
+  cameraTimer_.start();
+  log(tr("Recording the cameras (stereo pair, segmentation, depth; %1x%2) at %3 Hz")
+          .arg(cameras_->options().width).arg(cameras_->options().height).arg(options_.camerasHz));
+}
+
+void ImmersiveSession::captureCameras() {
+  if (!cameras_ || !drill_->recording()) return;
+  // Rendered here on the GUI thread (GL), written by the recorder thread: the haptic loop never
+  // waits for either.
+  CameraFrame frame = cameras_->capture(output_->view()->renderer()->GetActiveCamera(), drill_->sessionClock()());
+  drill_->recordCameraFrame(std::move(frame));
+}
+
+void ImmersiveSession::pollEyeTracker() {
+  if (!eyes_ || !output_) return;
+  double fov = 30, aspect = 1;
+  output_->viewFrustum(&fov, &aspect);
+  eyes_->poll(fov, aspect);
+}
+
 void ImmersiveSession::onFrame() {
   ++frames_;
+  pollEyeTracker();
   if (frameClock_.elapsed() >= 500) {
     frameHz_ = (frames_ - framesAtLastRate_) * 1000.0 / double(frameClock_.restart());
     framesAtLastRate_ = frames_;
@@ -167,7 +221,8 @@ void ImmersiveSession::updateHud() {
   h.recording = drill_->recording();
   h.recordingS = h.recording ? recordingClock_.elapsed() / 1000.0 : 0.0;
   h.warning = drill_->warningText();
-  h.status = status_;
+  const QString eyes = eyes_ ? eyes_->hudText() : QString();
+  h.status = eyes.isEmpty() ? status_ : eyes;
   hud_->update(h);
 }
 
@@ -226,7 +281,12 @@ void ImmersiveSession::handleCommand(const QJsonObject& c) {
     document_->activeDataset()->occupancy.reset();
     QString error;
     if (!startDrilling(&error)) return reply(false, tr("Could not start the recorded trial: %1").arg(error));
+    if (eyes_) eyes_->restart();  // the new trial's clock starts at 0: sync the tracker again
     reply(true, tr("New recorded trial on the intact anatomy, recording to %1").arg(folder));
+  } else if (command == command::kCalibrate) {
+    if (!eyes_) return reply(false, tr("This session has no eye tracker (--eye-tracker)."));
+    eyes_->calibrate();
+    reply(true, tr("Eye-tracker calibration started."));
   } else {
     reply(false, tr("Unknown command '%1' (protocol %2)").arg(command).arg(kProtocolVersion));
   }
@@ -251,7 +311,20 @@ void ImmersiveSession::sendHeartbeat() {
                   {"recording_bytes", drill_->recordingBytes()},
                   {"recording_files", files},
                   {"warning", drill_->warningText()},
-                  {"status", status_}});
+                  {"status", status_},
+                  {"eye_tracker", eyeTrackerJson()}});
+}
+
+QJsonObject ImmersiveSession::eyeTrackerJson() const {
+  if (!eyes_) return {};
+  const eyetracking::TrackerStatus s = eyes_->status();
+  QJsonObject o{{"state", eyetracking::trackerStateName(s.state)},
+                {"message", QString::fromStdString(s.message)},
+                {"gaze_samples", qint64(s.gazeSamples)},
+                {"calibrating", eyes_->calibration().phase() == CalibrationSequence::Phase::Countdown ||
+                                    eyes_->calibration().phase() == CalibrationSequence::Phase::Target}};
+  if (eyes_->calibrationResultKnown()) o.insert("validation_deg", eyes_->calibrationResult().meanErrorDeg);
+  return o;
 }
 
 void ImmersiveSession::log(const QString& text) {
@@ -264,6 +337,7 @@ void ImmersiveSession::finish(int exitCode) {
   if (finishing_) return;
   finishing_ = true;
   frameTimer_.stop();
+  cameraTimer_.stop();
   heartbeatTimer_.stop();
   durationTimer_.stop();
   if (output_ && !options_.screenshot.isEmpty()) {
@@ -274,6 +348,10 @@ void ImmersiveSession::finish(int exitCode) {
     }
   }
   QStringList files;
+  if (eyes_) {
+    pollEyeTracker();  // the last samples into the recording
+    eyes_->stop();
+  }
   if (drill_) {
     drill_->stop();  // closes the recording
     files = drill_->recordedFiles();

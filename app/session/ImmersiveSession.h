@@ -13,6 +13,8 @@
 
 class QWidget;
 
+namespace fivrs { class RecordingCameras; }
+
 namespace fivrs {
 class Document;
 class DrillSession;
@@ -26,6 +28,7 @@ class KeyboardMouseDevice;
 namespace fivrs::session {
 
 class ControlChannel;
+class EyeTrackingSession;
 class SessionHud;
 class SessionOutput;
 
@@ -44,6 +47,7 @@ class ImmersiveSession : public QObject {
 
   View3DWidget* view() const;
   DrillSession* drill() const { return drill_; }
+  EyeTrackingSession* eyeTracking() const { return eyes_; }
   int framesPresented() const { return frames_; }
   double frameRateHz() const { return frameHz_; }
   const SessionOptions& options() const { return options_; }
@@ -62,12 +66,19 @@ class ImmersiveSession : public QObject {
   void handleCommand(const QJsonObject& command);
   void sendHeartbeat();
   void updateHud();
+  void pollEyeTracker();
+  void startCameras();
+  void captureCameras();
   void log(const QString& text);
+  QJsonObject eyeTrackerJson() const;
 
   SessionOptions options_;
   std::unique_ptr<Document> document_;
   std::unique_ptr<SessionOutput> output_;
   std::unique_ptr<SessionHud> hud_;
+  EyeTrackingSession* eyes_ = nullptr;
+  std::unique_ptr<RecordingCameras> cameras_;
+  QTimer cameraTimer_;
   DrillSession* drill_ = nullptr;
   devices::KeyboardMouseDevice* keyboard_ = nullptr;
   devices::DeviceMonitor* devices_ = nullptr;

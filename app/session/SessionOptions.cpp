@@ -22,13 +22,14 @@ struct Parser {
   QCommandLineOption screenshot{"screenshot", "Save the last presented frame to FILE.png.", "FILE.png"};
   QCommandLineOption burrs{"burrs", "Burr sizes (mm) the trainee may use, e.g. 2,4,6.", "LIST", "1,2,4,6"};
   QCommandLineOption burr{"burr", "Burr mounted at the start, e.g. 4 or 4:diamond.", "MM[:TYPE]", "4:cutting"};
+  QCommandLineOption cameras{"cameras", "Record the stereo, segmentation and depth cameras at HZ (0: off).", "HZ", "0"};
 
   Parser() {
     cli.setApplicationDescription("FIVRS immersive drilling session (normally launched by the workstation).");
     cli.addHelpOption();
     cli.addVersionOption();
     for (const QCommandLineOption* o : {&anatomy, &output, &screen, &profile, &record, &participant, &control,
-                                        &eyeTracker, &frames, &duration, &screenshot, &burrs, &burr})
+                                        &eyeTracker, &frames, &duration, &screenshot, &burrs, &burr, &cameras})
       cli.addOption(*o);
   }
 };
@@ -66,6 +67,7 @@ QStringList SessionOptions::toArguments() const {
   if (frames > 0) a << "--frames" << QString::number(frames);
   if (durationS > 0) a << "--duration" << QString::number(durationS);
   if (!screenshot.isEmpty()) a << "--screenshot" << screenshot;
+  if (camerasHz > 0) a << "--cameras" << QString::number(camerasHz);
   QStringList sizes;
   for (double s : burrSizesMm) sizes << QString::number(s);
   a << "--burrs" << sizes.join(',');
@@ -117,6 +119,10 @@ std::optional<SessionOptions> parseSessionOptions(const QStringList& arguments, 
     if (!ok || !(o.durationS > 0)) return fail(QString("--duration needs positive seconds, not '%1'").arg(p.cli.value(p.duration)));
   }
   o.screenshot = p.cli.value(p.screenshot);
+  o.camerasHz = p.cli.value(p.cameras).toDouble(&ok);
+  if (!ok || o.camerasHz < 0 || o.camerasHz > 60)
+    return fail(QString("--cameras needs a rate from 0 (off) to 60 Hz, not '%1'").arg(p.cli.value(p.cameras)));
+  if (o.camerasHz > 0 && o.recordFolder.isEmpty()) return fail("--cameras records into the recording: give --record DIR too");
   o.burrSizesMm.clear();
   for (const QString& s : p.cli.value(p.burrs).split(',', Qt::SkipEmptyParts)) {
     const double mm = s.trimmed().toDouble(&ok);

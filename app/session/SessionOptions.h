@@ -24,6 +24,9 @@ struct SessionOptions {
   int frames = 0;                  // > 0: render that many frames, then end
   double durationS = 0.0;          // > 0: run that long (wall clock), then end
   QString screenshot;              // save the last presented frame there at the end
+  // Extension: record the extra cameras (stereo pair, segmentation, depth) at this rate into the
+  // recording's /vision_data; 0: off. FIVRS recorded at 10 Hz.
+  double camerasHz = 0.0;
   // Extensions beyond INTERFACES.md, used by the workstation's Session dock: the burr sizes the
   // trainee may cycle through, and the burr mounted at the start.
   std::vector<double> burrSizesMm{1.0, 2.0, 4.0, 6.0};

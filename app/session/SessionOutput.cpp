@@ -7,6 +7,9 @@
 #include <QWidget>
 #include <QWindow>
 
+#include <vtkCamera.h>
+#include <vtkRenderer.h>
+
 #include "widgets/View3DWidget.h"
 
 namespace fivrs::session {
@@ -51,13 +54,63 @@ std::unique_ptr<SessionOutput> SessionOutput::open(const SessionOptions& options
   return out;
 }
 
-bool SessionOutput::openHmd(const SessionOptions&, QScreen*, QString* error) {
-  if (error) *error = "HMD output: not built yet";
-  return false;
+bool SessionOutput::openHmd(const SessionOptions& options, QScreen* screen, QString* error) {
+  const QString source = options.profilePath.isEmpty() ? QStringLiteral("vive-pro") : options.profilePath;
+  std::string why;
+  if (!HeadsetProfile::load(source.toStdString(), &profile_, &why)) {
+    if (error) *error = QString::fromStdString(why);
+    return false;
+  }
+  hmd_ = true;
+  const QSize panel(2 * profile_.eyeWidth, profile_.eyeHeight);
+  const QRect area = screen->geometry();
+  window_->setWindowFlag(Qt::FramelessWindowHint);
+  if (area.size() == panel) {
+    // The headset's own screen (extended mode): exactly its panel.
+    window_->setGeometry(area);
+    window_->show();
+    window_->windowHandle()->setScreen(screen);
+    window_->showFullScreen();
+  } else {
+    // Another screen: a preview of the HMD frame at the panel's aspect, as large as fits.
+    const QSize size = panel.scaled(area.size().boundedTo(panel), Qt::KeepAspectRatio);
+    note_ = QString("screen '%1' is %2x%3, the headset panel %4x%5: showing the HMD frame as a %6x%7 preview "
+                    "(pick the headset's screen in the Session dock for the real output)")
+                .arg(screen->name()).arg(area.width()).arg(area.height()).arg(panel.width()).arg(panel.height())
+                .arg(size.width()).arg(size.height());
+    window_->resize(size);
+    window_->move(area.topLeft());
+    window_->show();
+  }
+  applyHeadset();
+  hudScale_ = 1.2;
+  hudInset_ = 0.25;  // inside the lens's sharp centre
+  return true;
+}
+
+void SessionOutput::applyHeadset() {
+  // A microscope, not a walk-around: the head camera keeps the desktop view's field of view (the
+  // anatomy fills the eye as it fills the window), and the stereo base shrinks with the viewing
+  // distance as a stereo microscope's does, so depth stays comfortable (the profile's IPD at
+  // 400 mm, FIVRS's working distance scale). The lens model is the profile's.
+  HeadsetProfile eyes = profile_;
+  eyes.verticalFovDeg = 0.0;
+  const double distance = view_->renderer()->GetActiveCamera()->GetDistance();
+  eyes.ipdMm = profile_.ipdMm * std::min(1.0, distance / 400.0);
+  view_->setHeadset(&eyes);
+}
+
+void SessionOutput::onCameraReset() {
+  if (hmd_) applyHeadset();
 }
 
 SessionOutput::~SessionOutput() {
   if (window_) window_->removeEventFilter(this);
+}
+
+void SessionOutput::viewFrustum(double* verticalFovDeg, double* aspect) const {
+  *verticalFovDeg = view_->renderer()->GetActiveCamera()->GetViewAngle();
+  *aspect = hmd_ ? profile_.eyeAspect() : double(std::max(1, view_->width())) / double(std::max(1, view_->height()));
 }
 
 QImage SessionOutput::grabFrame() { return view_->grabRendered(); }

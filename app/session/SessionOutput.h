@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "SessionOptions.h"
+#include "vtk_ext/HeadsetProfile.h"
 
 class QScreen;
 class QWidget;
@@ -30,6 +31,15 @@ class SessionOutput : public QObject {
   // HUD text size relative to a desktop window's.
   double hudScale() const { return hudScale_; }
   double hudInset() const { return hudInset_; }
+  // The view one eye (or the window) shows: vertical field of view and width / height; the
+  // eye tracker's calibration targets are placed in it.
+  void viewFrustum(double* verticalFovDeg, double* aspect) const;
+  bool hmd() const { return hmd_; }
+  const HeadsetProfile& profile() const { return profile_; }
+  // What the user should know about the output (a screen that is not the headset's); "" if none.
+  const QString& note() const { return note_; }
+  // The camera moved to a new anatomy view: the stereo base follows the viewing distance.
+  void onCameraReset();
   // The frame as presented (HMD: the whole side-by-side, distorted frame).
   QImage grabFrame();
 
@@ -40,12 +50,16 @@ class SessionOutput : public QObject {
  private:
   SessionOutput() = default;
   bool openHmd(const SessionOptions& options, QScreen* screen, QString* error);
+  void applyHeadset();
   bool eventFilter(QObject* watched, QEvent* event) override;
 
   std::unique_ptr<QWidget> window_;
   View3DWidget* view_ = nullptr;
   double hudScale_ = 1.0;
   double hudInset_ = 0.02;
+  bool hmd_ = false;
+  HeadsetProfile profile_;
+  QString note_;
 };
 
 }  // namespace fivrs::session

@@ -9,6 +9,8 @@ add_library(fivrs_io_recording STATIC
   Hdf5Util.cpp Hdf5Util.h
   Hdf5Column.cpp Hdf5Column.h
   GroupWriters.cpp GroupWriters.h
+  GazeWriter.cpp GazeWriter.h
+  VisionWriter.cpp VisionWriter.h CameraQueue.h
   MetadataIo.cpp MetadataIo.h
   RecordingFile.cpp RecordingFile.h
   EventText.cpp EventText.h

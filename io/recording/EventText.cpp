@@ -1,6 +1,7 @@
 #include "EventText.h"
 
 #include <cmath>
+#include <cstdio>
 
 namespace fivrs::recording {
 
@@ -15,6 +16,11 @@ std::string eventValueText(const sim::SimEvent& e, const RecordingMetadata& meta
       return e.segmentIndex < 0 ? std::string() : "segment " + std::to_string(e.segmentIndex);
     }
     case K::BurrChange: return sim::burrLabel(e.burr);
+    case K::EyeCalibrationResult: {
+      char text[32];
+      std::snprintf(text, sizeof text, "%.2f deg", e.value);
+      return text;
+    }
     case K::StrokeUndone:
     case K::Reset: return std::to_string(static_cast<long long>(std::llround(e.value)));
     default: return {};

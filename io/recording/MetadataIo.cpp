@@ -38,7 +38,8 @@ H5::CompType segmentRowType() {
 const char* kExtensions =
     "voxels_removed/voxel_layer: label layer of voxel_label; "
     "voxels_restored: voxels given back by undo/reset, applied after the first removals_before removals; "
-    "events/value_number: the event's number (warning distance mm, voxels restored)";
+    "events/value_number: the event's number (warning distance mm, voxels restored); "
+    "gaze_data/pupil_<eye>/diameter_is_mm: 1 when diameter is Pupil's diameter_3d (mm), 0 when its 2D diameter (px)";
 
 }  // namespace
 

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "RecordingMetadata.h"
+#include "sim/GazeSample.h"
 #include "sim/SimulationOutput.h"
 
 namespace fivrs::recording {
@@ -52,6 +53,9 @@ struct Recording {
   // Every file starts with the burr then mounted, so two equal rows in a row (at a file start)
   // are not a change.
   std::vector<BurrSample> burrChanges;
+  // /gaze_data (empty without an eye tracker), sorted by time; pupil holds every eye.
+  std::vector<sim::GazeSample> gaze;
+  std::vector<sim::PupilSample> pupil;
   std::vector<std::string> files;     // in file_index order
   // What a user should know but that does not stop reading: a file that was being written when
   // the recorder was killed, removals lost to a disk error (event_index gaps)...

@@ -61,6 +61,9 @@ void RecordingFile::create(const RecordingMetadata& meta, int fileIndex, const F
     drillPoses_ = std::make_unique<PoseWriter>(*file_, kDrillPose, s);
     burrPoses_ = std::make_unique<PoseWriter>(*file_, kBurrPose, s);
     cameraPoses_ = std::make_unique<PoseWriter>(*file_, kCameraPose, s);
+    if (options.gaze) gaze_ = std::make_unique<GazeGroups>(*file_, s);
+    if (options.cameraWidth > 0 && options.cameraHeight > 0)
+      vision_ = std::make_unique<VisionWriter>(*file_, options.cameraWidth, options.cameraHeight);
     // SWMR writing allows no new objects or attributes afterwards: everything exists by now.
     // Starting it also flushes, so the empty file is complete on disk from here on.
     if (options.swmr) {
@@ -84,8 +87,11 @@ RecordingFile::~RecordingFile() {
 }
 
 std::vector<GroupWriter*> RecordingFile::writers() const {
-  return {drillPoses_.get(), burrPoses_.get(), cameraPoses_.get(), wrenches_.get(),
-          removals_.get(),   restorations_.get(), burrs_.get(),    events_.get()};
+  std::vector<GroupWriter*> all{drillPoses_.get(), burrPoses_.get(), cameraPoses_.get(), wrenches_.get(),
+                                removals_.get(),   restorations_.get(), burrs_.get(),    events_.get()};
+  if (gaze_)
+    for (GroupWriter* w : gaze_->writers()) all.push_back(w);
+  return all;
 }
 
 void RecordingFile::add(const sim::DrillState& s) {
@@ -94,11 +100,22 @@ void RecordingFile::add(const sim::DrillState& s) {
   wrenches_->add(s.time, s.force, s.torque);
 }
 
+bool RecordingFile::add(const CameraFrame& frame) {
+  if (!open_ || !vision_) return false;
+  try {
+    if (!vision_->add(frame)) return false;
+  } catch (const H5::Exception& e) {
+    fail("cannot write camera frames to", e);
+  }
+  reserve();
+  return true;
+}
+
 std::size_t RecordingFile::pendingRows() const {
   if (!open_) return 0;
   // One DrillState makes a drill pose, a burr pose and a wrench row: count it once.
   return removals_->pendingRows() + restorations_->pendingRows() + burrs_->pendingRows() +
-         events_->pendingRows() + drillPoses_->pendingRows();
+         events_->pendingRows() + drillPoses_->pendingRows() + (gaze_ ? gaze_->pendingRows() : 0);
 }
 
 std::size_t RecordingFile::pendingBytes() const {
@@ -149,6 +166,7 @@ void RecordingFile::close() {
     for (GroupWriter* w : writers()) w->write();
     // Datasets first, so that their errors (a last chunk that does not fit) are seen here.
     for (GroupWriter* w : writers()) w->close();
+    if (vision_) vision_->close();
   } catch (const H5::Exception& e) {
     fail("cannot close", e);
   }
@@ -196,6 +214,8 @@ void RecordingFile::abandon() noexcept {
   drillPoses_.reset();
   burrPoses_.reset();
   cameraPoses_.reset();
+  gaze_.reset();
+  vision_.reset();
   try {
     closeHandle();
   } catch (const std::exception&) {

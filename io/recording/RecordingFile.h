@@ -18,9 +18,11 @@
 #include <stdexcept>
 #include <string>
 
+#include "GazeWriter.h"
 #include "GroupWriters.h"
 #include "RecordingMetadata.h"
 #include "StorageLayout.h"
+#include "VisionWriter.h"
 #include "sim/SimulationOutput.h"
 
 namespace fivrs::recording {
@@ -32,6 +34,8 @@ struct FileOptions {
   bool swmr = true;
   // Allocated blocks kept beyond the end of the file; a commit must write less than this.
   std::size_t reserveBytes = 8u << 20;
+  bool gaze = false;  // the /gaze_data groups (a session with an eye tracker)
+  int cameraWidth = 0, cameraHeight = 0;  // /vision_data for frames of this size; 0: none
 };
 
 // The disk (or the file size limit) has no room for the reserve: nothing was written that could
@@ -57,6 +61,12 @@ class RecordingFile {
     events_->add(time, kind, value, number);
   }
   void addBurr(double time, const sim::Burr& burr) { burrs_->add(time, burr); }
+  // False when the file has no /gaze_data (FileOptions::gaze) or the eye id is not 0 or 1.
+  bool add(const sim::GazeSample& s) { return gaze_ ? (gaze_->add(s), true) : false; }
+  bool add(const sim::PupilSample& s) { return gaze_ && gaze_->add(s); }
+  // Writes the frame now (a frame is megabytes: not buffered) and renews the disk reserve, which
+  // is larger than a frame. False when the file has no /vision_data or the frame's size differs.
+  bool add(const CameraFrame& frame);
 
   // Writes what is buffered, flushes, renews the reserve. Throws RecordingSpaceError when the
   // reserve cannot be renewed (the data is flushed; close() next), std::runtime_error otherwise.
@@ -96,6 +106,8 @@ class RecordingFile {
   std::unique_ptr<WrenchWriter> wrenches_;
   std::unique_ptr<EventWriter> events_;
   std::unique_ptr<PoseWriter> drillPoses_, burrPoses_, cameraPoses_;
+  std::unique_ptr<GazeGroups> gaze_;  // null without an eye tracker
+  std::unique_ptr<VisionWriter> vision_;  // null without cameras
 };
 
 }  // namespace fivrs::recording

@@ -1,6 +1,8 @@
 #include "RecordingFileReader.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <stdexcept>
 
@@ -186,6 +188,50 @@ void readPoses(const H5::H5File& f, const std::string& path, const char* object,
   noteUneven(g, path, out);
 }
 
+// /gaze_data/gaze and every /gaze_data/pupil_<eye>, when the session had an eye tracker.
+void readGaze(const H5::H5File& f, const std::string& path, Recording& out) {
+  if (!pathExists(f, kGazeDataGroup)) return;
+  if (pathExists(f, kGazeGroup)) {
+    GroupReader g(f, path, kGazeGroup);
+    const auto time = g.numbers<double>("time_stamp", 0, H5::PredType::NATIVE_DOUBLE);
+    const auto norm = g.numbers<double>("norm_pos", 2, H5::PredType::NATIVE_DOUBLE);
+    const auto confidence = g.numbers<double>("confidence", 0, H5::PredType::NATIVE_DOUBLE);
+    // Optional in INTERFACES.md: NaN rows (or no dataset) where the tracker sent no 3D point.
+    const auto point = g.has("gaze_point_3d") ? g.numbers<double>("gaze_point_3d", 3, H5::PredType::NATIVE_DOUBLE)
+                                              : std::vector<double>(3 * g.rows(), NAN);
+    for (std::size_t r = 0; r < g.rows(); ++r) {
+      sim::GazeSample s;
+      s.time = time[r];
+      s.normX = norm[2 * r];
+      s.normY = norm[2 * r + 1];
+      s.confidence = confidence[r];
+      for (int c = 0; c < 3; ++c) s.point3d[c] = point[3 * r + std::size_t(c)];
+      s.has3d = std::isfinite(s.point3d[0]) && std::isfinite(s.point3d[1]) && std::isfinite(s.point3d[2]);
+      out.gaze.push_back(s);
+    }
+    noteUneven(g, path, out);
+  }
+  const H5::Group data = f.openGroup(kGazeDataGroup);
+  const std::string prefix = std::string(kPupilGroupPrefix).substr(std::string(kGazeDataGroup).size() + 1);
+  for (hsize_t n = 0; n < data.getNumObjs(); ++n) {
+    const std::string name = data.getObjnameByIdx(n);
+    if (name.rfind(prefix, 0) != 0) continue;
+    char* end = nullptr;
+    const long eye = std::strtol(name.c_str() + prefix.size(), &end, 10);
+    if (end == name.c_str() + prefix.size() || *end != '\0') continue;  // not pupil_<number>
+    GroupReader g(f, path, std::string(kGazeDataGroup) + "/" + name);
+    const auto time = g.numbers<double>("time_stamp", 0, H5::PredType::NATIVE_DOUBLE);
+    const auto diameter = g.numbers<double>("diameter", 0, H5::PredType::NATIVE_DOUBLE);
+    const auto confidence = g.numbers<double>("confidence", 0, H5::PredType::NATIVE_DOUBLE);
+    // Ours: without it (a file from elsewhere) the unit is unknown; Pupil's 3D detector gives mm.
+    const auto mm = g.has("diameter_is_mm") ? g.numbers<uint8_t>("diameter_is_mm", 0, H5::PredType::NATIVE_UINT8)
+                                            : std::vector<uint8_t>(g.rows(), 1);
+    for (std::size_t r = 0; r < std::min(g.rows(), mm.size()); ++r)
+      out.pupil.push_back({time[r], int(eye), diameter[r], mm[r] != 0, confidence[r]});
+    noteUneven(g, path, out);
+  }
+}
+
 }  // namespace
 
 H5::H5File openRecordingFile(const std::string& path, bool* interrupted) {
@@ -215,6 +261,7 @@ void readFileRows(const H5::H5File& f, const std::string& path, const RecordingM
     readEvents(f, path, out);
     readPoses(f, path, kDrillPose, out.drillPoses, out);
     readPoses(f, path, kBurrPose, out.burrPoses, out);
+    readGaze(f, path, out);
   } catch (const H5::Exception& e) {
     throw std::runtime_error(path + ": cannot read (" + hdf5ErrorText(e) + ")");
   }

@@ -28,6 +28,9 @@ sim::MetricsInput metricsInput(const Recording& rec) {
   }
   in.voxelVolumeMm3 = rec.meta.geometry.voxelVolumeMm3();
   for (const RecordedEvent& e : rec.events) in.warnings += e.kind == "warning_enter";
+  // No segmentation camera is recorded yet, so nothing says which segment gaze fell on.
+  in.gaze = rec.gaze;
+  in.pupil = rec.pupil;
   return in;
 }
 

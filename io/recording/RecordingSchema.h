@@ -24,6 +24,10 @@ inline constexpr const char* kPosesGroup = "/physics_data/continuous_data/high_f
 inline constexpr const char* kDrillPose = "drill_pose";    // DrillState.goal (the device)
 inline constexpr const char* kBurrPose = "burr_pose";      // DrillState.burr (the proxy)
 inline constexpr const char* kCameraPose = "camera_pose";  // reserved: empty until cameras are recorded
+// Eye tracking (only in files of sessions with an eye tracker, GazeWriter.h).
+inline constexpr const char* kGazeDataGroup = "/gaze_data";
+inline constexpr const char* kGazeGroup = "/gaze_data/gaze";
+inline constexpr const char* kPupilGroupPrefix = "/gaze_data/pupil_";  // + eye id
 
 // Fixed-length string columns. SWMR writing cannot safely append variable-length data (the
 // global heap it lives in is outside SWMR's flush ordering), so event and burr strings are

@@ -96,6 +96,8 @@ double Recording::endTime() const {
   if (!restorations.empty()) t = std::max(t, restorations.back().time);
   if (!events.empty()) t = std::max(t, events.back().time);
   if (!burrChanges.empty()) t = std::max(t, burrChanges.back().time);
+  for (const sim::GazeSample& g : gaze) t = std::max(t, g.time);
+  for (const sim::PupilSample& p : pupil) t = std::max(t, p.time);
   return t;
 }
 
@@ -192,6 +194,10 @@ Recording readRecording(const std::string& path, const std::string& sessionId) {
     out.files.push_back(e.path);
   }
   checkEventIndices(out);
+  // A gaze sample that came later than the recorder waited for is in the next file.
+  const auto byTime = [](const auto& a, const auto& b) { return a.time < b.time; };
+  std::stable_sort(out.gaze.begin(), out.gaze.end(), byTime);
+  std::stable_sort(out.pupil.begin(), out.pupil.end(), byTime);
   return out;
 }
 

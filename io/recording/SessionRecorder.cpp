@@ -5,6 +5,7 @@
 #include <QDir>
 #include <QFileInfo>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -29,6 +30,16 @@ template <typename T> std::size_t SessionRecorder::Backlog<T>::drainFrom(sim::Sp
   items.resize(old + available);
   const std::size_t got = ring->popMany(items.data() + old, available);
   items.resize(old + got);
+  return got;
+}
+
+template <typename T> std::size_t SessionRecorder::Backlog<T>::append(std::vector<T>& more) {
+  if (more.empty()) return 0;
+  const std::size_t got = more.size();
+  items.insert(items.end(), more.begin(), more.end());
+  more.clear();
+  std::stable_sort(items.begin() + static_cast<std::ptrdiff_t>(next), items.end(),
+                   [](const T& a, const T& b) { return a.time < b.time; });
   return got;
 }
 
@@ -95,6 +106,9 @@ RecorderStats SessionRecorder::stats() const {
   s.restorations = stats_.restorations.load();
   s.events = stats_.events.load();
   s.burrChanges = stats_.burrChanges.load();
+  s.gaze = stats_.gaze.load();
+  s.cameraFrames = stats_.cameraFrames.load();
+  s.pupil = stats_.pupil.load();
   s.dropped = stats_.dropped.load();
   s.errors = stats_.errors.load();
   return s;
@@ -134,6 +148,8 @@ std::size_t SessionRecorder::drain() {
   got += removals_.drainFrom(channel_.removals());
   got += restorations_.drainFrom(channel_.restorations());
   got += events_.drainFrom(channel_.events());
+  got += drainGaze();
+  got += cameraInput_.takeInto(frames_);
   if (sim::SpscRing<sim::OccupancyChange>* ring = channel_.occupancy()) {
     discard_.resize(4096);
     while (ring->popMany(discard_.data(), discard_.size()) > 0) {
@@ -142,13 +158,13 @@ std::size_t SessionRecorder::drain() {
   return got;
 }
 
-// Merges the four backlogs by time, so that each file holds one stretch of simulation time and
+// Merges the backlogs by time, so that each file holds one stretch of simulation time and
 // burr changes come out in order. The rings are drained one after another while the simulation
 // keeps publishing, so a ring drained later can hold newer items than the states drained first;
 // items newer than the newest state (the watermark) wait for the next cycle, which keeps a batch
 // boundary clean across groups.
 void SessionRecorder::route(bool final) {
-  const double limit = final ? kForever : watermark_;
+  const double limit = routeLimit(final);
   std::size_t routed = 0;
   for (;;) {
     double t = kForever;
@@ -158,12 +174,21 @@ void SessionRecorder::route(bool final) {
     if (!restorations_.empty() && restorations_.items[restorations_.next].time < t)
       t = restorations_.items[restorations_.next].time, which = 2;
     if (!events_.empty() && events_.items[events_.next].time < t) t = events_.items[events_.next].time, which = 3;
+    if (!gaze_.empty() && gaze_.items[gaze_.next].time < t) t = gaze_.items[gaze_.next].time, which = 4;
+    if (!pupil_.empty() && pupil_.items[pupil_.next].time < t) t = pupil_.items[pupil_.next].time, which = 5;
+    if (!frames_.empty() && frames_.front().time < t) t = frames_.front().time, which = 6;
     if (which < 0 || t > limit) break;
     if (t >= fileEnd_) rotate(t);
     switch (which) {
       case 0: deliver(states_.items[states_.next++]); break;
       case 1: deliver(removals_.items[removals_.next++]); break;
       case 2: deliver(restorations_.items[restorations_.next++]); break;
+      case 4: deliver(gaze_.items[gaze_.next++]); break;
+      case 5: deliver(pupil_.items[pupil_.next++]); break;
+      case 6:
+        deliver(frames_.front());
+        frames_.pop_front();
+        break;
       default: deliver(events_.items[events_.next++]); break;
     }
     // A burst can be far larger than the file's reserve: commit long before it fills.
@@ -173,6 +198,33 @@ void SessionRecorder::route(bool final) {
   removals_.compact();
   restorations_.compact();
   events_.compact();
+  gaze_.compact();
+  pupil_.compact();
+}
+
+// Eye-tracker samples, taken from gazeInput() (a mutex-guarded queue: several producers).
+std::size_t SessionRecorder::drainGaze() {
+  gazeInput_.takeInto(gazeTaken_);
+  // A sample without a time cannot be placed in any file.
+  const auto unusable = [](const auto& s) { return !std::isfinite(s.time); };
+  auto& g = gazeTaken_.gaze;
+  auto& p = gazeTaken_.pupil;
+  const std::size_t before = g.size() + p.size();
+  g.erase(std::remove_if(g.begin(), g.end(), unusable), g.end());
+  p.erase(std::remove_if(p.begin(), p.end(), unusable), p.end());
+  stats_.dropped += before - g.size() - p.size();
+  for (const sim::GazeSample& s : g) newestGaze_ = std::max(newestGaze_, s.time);
+  for (const sim::PupilSample& s : p) newestGaze_ = std::max(newestGaze_, s.time);
+  return gaze_.append(g) + pupil_.append(p);
+}
+
+// Items up to this time are routed now. Without gaze: the newest state drained (watermark_).
+// With gaze, the rest also wait for the gaze to catch up (it arrives late), but never more than
+// gazeLagSeconds, so a tracker that stops sending holds nothing up for long.
+double SessionRecorder::routeLimit(bool final) const {
+  if (final) return kForever;
+  if (!options_.gaze) return watermark_;
+  return std::max(std::min(watermark_, newestGaze_), watermark_ - options_.gazeLagSeconds);
 }
 
 void SessionRecorder::deliver(const sim::DrillState& s) {
@@ -201,6 +253,21 @@ void SessionRecorder::deliver(const sim::SimEvent& e) {
   ++stats_.events;
 }
 
+void SessionRecorder::deliver(const sim::GazeSample& s) {
+  if (!file_ || !file_->add(s)) return void(++stats_.dropped);
+  ++stats_.gaze;
+}
+
+void SessionRecorder::deliver(const CameraFrame& f) {
+  if (!file_ || !file_->add(f)) return void(++stats_.dropped);
+  ++stats_.cameraFrames;
+}
+
+void SessionRecorder::deliver(const sim::PupilSample& s) {
+  if (!file_ || !file_->add(s)) return void(++stats_.dropped);
+  ++stats_.pupil;
+}
+
 // burr_change gets a row whenever the burr differs from the last one, whichever of the state
 // stream and the event stream tells first.
 void SessionRecorder::noteBurr(double time, const sim::Burr& burr) {
@@ -226,6 +293,9 @@ bool SessionRecorder::openFile(double startTime) {
   fileOptions.storage = options_.storage;
   fileOptions.swmr = options_.swmr;
   fileOptions.reserveBytes = options_.reserveBytes;
+  fileOptions.gaze = options_.gaze;
+  fileOptions.cameraWidth = options_.cameraWidth;
+  fileOptions.cameraHeight = options_.cameraHeight;
   // An index whose file exists belongs to someone else (the id was free at start()): skip it
   // rather than overwrite it.
   for (int attempt = 0; attempt < 1000; ++attempt) {

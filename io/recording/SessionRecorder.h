@@ -13,6 +13,7 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -20,8 +21,10 @@
 #include <thread>
 #include <vector>
 
+#include "CameraQueue.h"
 #include "RecordingMetadata.h"
 #include "StorageLayout.h"
+#include "sim/GazeQueue.h"
 #include "sim/SimulationChannel.h"
 
 namespace fivrs::recording {
@@ -44,12 +47,25 @@ struct RecorderOptions {
   bool swmr = true;              // off only for the crash-safety comparison test
   // The burr mounted at the start; otherwise the first DrillState or BurrChange event tells.
   std::optional<sim::Burr> initialBurr;
+  // An eye tracker is used: every file gets /gaze_data (GazeWriter.h), fed through gazeInput().
+  bool gaze = false;
+  // Gaze arrives later than the simulation's data (the tracker's processing and network), so
+  // while gaze is recorded the other data wait for it up to this long (simulation seconds)
+  // before they are routed: a sample then still finds the batch file whose time span holds it.
+  // A sample later than that goes into the file being written. (What a kill loses grows by up
+  // to this much too.)
+  double gazeLagSeconds = 0.25;
+  // The session records its cameras: every file gets /vision_data (VisionWriter.h) for frames of
+  // this size, fed through cameraInput(). 0: no cameras.
+  int cameraWidth = 0, cameraHeight = 0;
   // Called on the recorder thread (or in start()) with the message lastError() then returns.
   std::function<void(const std::string&)> onError;
 };
 
 struct RecorderStats {
   uint64_t states = 0, removals = 0, restorations = 0, events = 0, burrChanges = 0;  // handed to a file
+  uint64_t gaze = 0, pupil = 0;  // handed to a file
+  uint64_t cameraFrames = 0;     // handed to a file (frames the queue dropped: cameraInput().dropped())
   uint64_t dropped = 0;  // drained while no file could take them (after an error)
   uint64_t errors = 0;
 };
@@ -79,6 +95,13 @@ class SessionRecorder {
   std::vector<std::string> files() const;
   // The id actually used (after start()); unique in the folder.
   std::string sessionId() const;
+  // Where the session puts eye-tracker samples (session clock), from any thread; they are
+  // written by the recorder thread with everything else. Dropped (stats().dropped) unless
+  // RecorderOptions::gaze.
+  sim::GazeQueue& gazeInput() { return gazeInput_; }
+  // Where the session puts camera frames (session clock), from any thread; written by the
+  // recorder thread into /vision_data. Dropped unless RecorderOptions::cameraWidth is set.
+  CameraQueue& cameraInput() { return cameraInput_; }
 
  private:
   template <typename T> struct Backlog {
@@ -86,10 +109,12 @@ class SessionRecorder {
     std::size_t next = 0;
     bool empty() const { return next == items.size(); }
     std::size_t drainFrom(sim::SpscRing<T>* ring);
+    std::size_t append(std::vector<T>& more);  // sorted by time (gaze: several producers)
     void compact();
   };
   struct Counters {
     std::atomic<uint64_t> states{0}, removals{0}, restorations{0}, events{0}, burrChanges{0}, dropped{0}, errors{0};
+    std::atomic<uint64_t> gaze{0}, pupil{0}, cameraFrames{0};
   };
 
   void run();
@@ -99,6 +124,11 @@ class SessionRecorder {
   void deliver(const sim::VoxelRemoval& r);
   void deliver(const sim::VoxelRestoration& r);
   void deliver(const sim::SimEvent& e);
+  void deliver(const sim::GazeSample& s);
+  void deliver(const sim::PupilSample& s);
+  void deliver(const CameraFrame& f);
+  std::size_t drainGaze();
+  double routeLimit(bool final) const;
   void noteBurr(double time, const sim::Burr& burr);
   void rotate(double time);
   bool openFile(double startTime);
@@ -128,6 +158,13 @@ class SessionRecorder {
   Backlog<sim::VoxelRestoration> restorations_;
   Backlog<sim::SimEvent> events_;
   std::vector<sim::OccupancyChange> discard_;
+  sim::GazeQueue gazeInput_;
+  CameraQueue cameraInput_;
+  std::deque<CameraFrame> frames_;  // taken from cameraInput_, in time order
+  sim::GazeBatch gazeTaken_;
+  Backlog<sim::GazeSample> gaze_;
+  Backlog<sim::PupilSample> pupil_;
+  double newestGaze_ = -std::numeric_limits<double>::infinity();  // newest gaze/pupil time drained
 };
 
 }  // namespace fivrs::recording

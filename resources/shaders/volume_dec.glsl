@@ -257,9 +257,33 @@ void fv_composite(vec3 rgb, float a) {
   g_fragColor.a += (1.0 - g_fragColor.a) * a;
 }
 
+// Recording cameras (fv_output 1, 2): the first surface's segment colour, unlit, so every pixel
+// carries its label's exact colour (a segmentation image); or its depth along the view axis in
+// mm, as a 24-bit fraction of fv_depthRange in r, g, b (vtk_ext/RecordingCameras decodes it).
+// Either ends the ray.
+void fv_flatOutput(vec3 hit, int sel, bool cap) {
+  if (fv_output == 1) {
+    float fl;
+    int l = sel >= 0 ? sel : fv_dominant(hit, fl);
+    if (l <= 0) l = fv_labelOf(fv_texel(ivec3(hit * fv_dims)));
+    g_fragColor = vec4(fv_labelColor[l].rgb, 1.0);
+    return;
+  }
+  vec3 pView = (fv_texToView * vec4(hit, 1.0)).xyz;
+  float v = floor(clamp(-pView.z / fv_depthRange, 0.0, 1.0) * 16777215.0 + 0.5);
+  float r = floor(v / 65536.0);
+  v -= r * 65536.0;
+  float g = floor(v / 256.0);
+  g_fragColor = vec4(r, g, v - g * 256.0, 255.0) / 255.0;
+}
+
 // Shades and composites the surface found at `hit` (sel as in fv_eval; cap: the crop or volume
 // face the ray entered through).
 void fv_surface(vec3 hit, int sel, bool cap) {
+  if (fv_output != 0) {
+    fv_flatOutput(hit, sel, cap);
+    return;
+  }
   vec3 grad = cap ? -fv_entryNormal : fv_gradient(hit, sel);
   vec3 nView = normalize(fv_normalMatrix * -grad);
   if (cap && fv_entryInside) nView = vec3(0.0, 0.0, 1.0);

@@ -181,7 +181,7 @@ void fv_castRay() {
     vec3 p = g_dataPos, d = g_dirStep;
     if (fv_mode == 2) {
       fv_marchDvr(p, d, steps);
-    } else if (fv_mode == 1) {
+    } else if (fv_mode == 1 && fv_output == 0) {
       if (fv_complex == 1) fv_marchLabels(p, d, steps, true, true);
       else fv_marchLabels(p, d, steps, true, false);
     } else {

@@ -22,3 +22,8 @@ add_dependencies(test_session_supervisor fivrs-session)
 fivrs_add_test(test_session_dock SOURCES session/test_session_dock.cpp LIBS fivrs_app GUI)
 target_compile_definitions(test_session_dock PRIVATE FIVRS_SESSION_BIN="$<TARGET_FILE:fivrs-session>")
 add_dependencies(test_session_dock fivrs-session)
+fivrs_add_test(test_calibration SOURCES session/test_calibration.cpp LIBS fivrs_session)
+fivrs_add_test(test_session_eyetracking SOURCES session/test_session_eyetracking.cpp LIBS fivrs_app GUI)
+target_compile_definitions(test_session_eyetracking PRIVATE FIVRS_SESSION_BIN="$<TARGET_FILE:fivrs-session>"
+  FIVRS_PUPIL_STANDIN="${FIVRS_SOURCE_DIR}/tests/plugins/pupil_standin.py")
+add_dependencies(test_session_eyetracking fivrs-session)

@@ -151,6 +151,40 @@ class TestMetricsDock : public QObject {
     QCOMPARE(dock.summaryTable()->columnCount(), 0);
     QCOMPARE(dock.strokeTable()->rowCount(), 0);
   }
+
+  // Eye tracking: fixation count, mean fixation and blinks as summary rows, only once a session
+  // has gaze, "–" for the sessions without.
+  void gazeSummaryWhenASessionHasGaze() {
+    MetricsDock dock;
+    const MetricsInput plain = synthetic(2, 20.0, 50);
+    dock.addSession("no tracker", sim::computeSessionMetrics(plain), plain);
+    const auto rowOf = [&](const QString& title) {
+      for (int r = 0; r < dock.summaryTable()->rowCount(); ++r)
+        if (dock.summaryTable()->verticalHeaderItem(r)->text() == title) return r;
+      return -1;
+    };
+    QCOMPARE(rowOf("Fixations"), -1);
+
+    MetricsInput withGaze = synthetic(2, 20.0, 50);
+    // Two fixations of 0.5 s at 100 Hz, a 150-ms blink between them.
+    for (int n = 0; n < 115; ++n) {
+      sim::GazeSample g;
+      g.time = n * 0.01;
+      g.normX = n < 65 ? 0.3 : 0.7;
+      g.normY = 0.5;
+      g.confidence = (n >= 50 && n < 65) ? 0.0 : 0.9;
+      withGaze.gaze.push_back(g);
+    }
+    const sim::SessionMetrics m = sim::computeSessionMetrics(withGaze);
+    QVERIFY(m.gaze && m.gaze->fixations.size() == 2);
+    dock.addSession("with tracker", m, withGaze);
+    const int fixations = rowOf("Fixations"), mean = rowOf("Mean fixation (s)"), blinks = rowOf("Blinks");
+    QVERIFY(fixations >= 0 && mean >= 0 && blinks >= 0);
+    QCOMPARE(dock.summaryTable()->item(fixations, 0)->text(), QString("–"));
+    QCOMPARE(dock.summaryTable()->item(fixations, 1)->text(), QString("2"));
+    QCOMPARE(dock.summaryTable()->item(mean, 1)->text(), QString("0.49"));
+    QCOMPARE(dock.summaryTable()->item(blinks, 1)->text(), QString("1"));
+  }
 };
 
 FIVRS_GUI_TEST_MAIN(TestMetricsDock)

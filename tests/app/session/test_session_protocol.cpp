@@ -95,6 +95,7 @@ class TestSessionProtocol : public QObject {
     o.durationS = 12.5;
     o.burrSizesMm = {2.0, 6.0};
     o.burr = {6.0, fivrs::sim::BurrType::Diamond};
+    o.camerasHz = 10;
     QString error;
     const auto back = parseSessionOptions(o.toArguments(), &error);
     QVERIFY2(back, qPrintable(error));
@@ -108,6 +109,7 @@ class TestSessionProtocol : public QObject {
     QCOMPARE(back->durationS, 12.5);
     QCOMPARE(back->burrSizesMm, o.burrSizesMm);
     QVERIFY(back->burr == o.burr);
+    QCOMPARE(back->camerasHz, 10.0);
   }
 
   void optionErrorsSayWhatToDo() {
@@ -120,6 +122,8 @@ class TestSessionProtocol : public QObject {
         {{"--anatomy", "demo:temporal-bone", "--burrs", "2", "--burr", "4"}, "not in --burrs"},
         {{"--anatomy", "demo:temporal-bone", "--eye-tracker", "localhost"}, "pupil://"},
         {{"--anatomy", "demo:temporal-bone", "--screen", "-1"}, "screen index"},
+        {{"--anatomy", "demo:temporal-bone", "--cameras", "10"}, "--record DIR"},
+        {{"--anatomy", "demo:temporal-bone", "--record", "/tmp/r", "--cameras", "500"}, "0 (off) to 60 Hz"},
     };
     for (const auto& [args, expected] : cases) {
       QString error;

@@ -19,3 +19,12 @@ add_executable(recording_probe recording_probe.cpp SyntheticSession.cpp)
 target_link_libraries(recording_probe PRIVATE fivrs_io_recording)
 target_include_directories(recording_probe PRIVATE ${FIVRS_SOURCE_DIR}/tests)
 set_target_properties(recording_probe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+
+# Eye-tracker samples in the recording (/gaze_data): batch files, late samples, the metrics' gaze.
+fivrs_add_test(test_gaze_recording
+  SOURCES test_gaze_recording.cpp SyntheticSession.h SyntheticSession.cpp
+  LIBS fivrs_io_recording fivrs_io_replay)
+# ... as h5py and `fivrs-cli metrics --json` see them.
+add_test(NAME test_gaze_recording_h5py
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_recording.py
+          --gaze-writer $<TARGET_FILE:test_gaze_recording> --cli $<TARGET_FILE:fivrs-cli>)

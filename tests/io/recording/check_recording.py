@@ -6,6 +6,11 @@
   check_recording.py --killed DIR --min-seconds S
                                              a recording whose writer was SIGKILLed: every file
                                              opens (normally or swmr=True), poses reach S seconds
+  check_recording.py --gaze-writer TEST_BINARY [--cli FIVRS_CLI]
+                                             runs TEST_BINARY --write-sample DIR (3.5 s of gaze,
+                                             1-s batches): /gaze_data in every file, each sample
+                                             in the file of its time; FIVRS_CLI metrics DIR --json
+                                             has the gaze object
 Prints what is wrong and exits 1, or exits 0.
 """
 import argparse, glob, os, subprocess, sys, tempfile
@@ -43,6 +48,16 @@ for obj in ("drill", "burr", "camera"):
 GROUPS = {}  # group -> datasets, all of one length
 for name in SCHEMA:
     GROUPS.setdefault(name.rsplit("/", 1)[0], []).append(name)
+# /gaze_data, when the session had an eye tracker (diameter_is_mm is an extension).
+GAZE = {"gaze_data/gaze/time_stamp": ("f8", ()), "gaze_data/gaze/norm_pos": ("f8", (2,)),
+        "gaze_data/gaze/confidence": ("f8", ()), "gaze_data/gaze/gaze_point_3d": ("f8", (3,))}
+for eye in (0, 1):
+    for n, spec in (("time_stamp", ("f8", ())), ("diameter", ("f8", ())), ("confidence", ("f8", ())),
+                    ("diameter_is_mm", ("u1", ()))):
+        GAZE[f"gaze_data/pupil_{eye}/{n}"] = spec
+GAZE_GROUPS = {}
+for name in GAZE:
+    GAZE_GROUPS.setdefault(name.rsplit("/", 1)[0], []).append(name)
 
 bad = []
 
@@ -78,7 +93,9 @@ def check_file(path, expect_index=None):
         seg = h["metadata/segments"]
         if set(seg.dtype.names or ()) != {"label_value", "layer", "name", "colour", "critical"}:
             fail(f"{base}: /metadata/segments fields {seg.dtype.names}")
-        for name, (dtype, tail) in SCHEMA.items():
+        schema = dict(SCHEMA, **(GAZE if "gaze_data" in h else {}))
+        groups = dict(GROUPS, **(GAZE_GROUPS if "gaze_data" in h else {}))
+        for name, (dtype, tail) in schema.items():
             if name not in h: fail(f"{base}: missing {name}"); continue
             d = h[name]
             kind = d.dtype.kind + ("" if dtype == "S" else str(d.dtype.itemsize))
@@ -86,10 +103,10 @@ def check_file(path, expect_index=None):
             if d.shape[1:] != tail: fail(f"{base}: {name} shape {d.shape}, expected (N,{tail})")
             if d.maxshape[0] is not None: fail(f"{base}: {name} is not extendable")
             if d.chunks is None: fail(f"{base}: {name} is not chunked")
-        for group, names in GROUPS.items():
+        for group, names in groups.items():
             lengths = {h[n].shape[0] for n in names if n in h}
             if len(lengths) > 1: fail(f"{base}: {group} datasets differ in length {sorted(lengths)}")
-        out = {k: h[k][:] for k in SCHEMA if k in h}
+        out = {k: h[k][:] for k in schema if k in h}
         out["_session"] = as_str(m.get("session_id", ""))
         out["_segments"] = [as_str(n) for n in seg["name"]] if len(seg) else []
         return out
@@ -149,11 +166,53 @@ def check_killed(folder, min_seconds):
     return f"{len(files)} files, poses to {last:.2f} s"
 
 
+def check_gaze(binary, cli):
+    import json
+    with tempfile.TemporaryDirectory() as tmp:
+        p = subprocess.run([binary, "--write-sample", tmp], capture_output=True, text=True, timeout=120)
+        if p.returncode: print(f"--write-sample failed ({p.returncode}): {p.stderr[-300:]}"); sys.exit(1)
+        files = sorted(glob.glob(tmp + "/*.h5"))
+        if len(files) != 4: print(f"expected 4 files, found {[os.path.basename(f) for f in files]}"); sys.exit(1)
+        total = 0
+        for i, f in enumerate(files):
+            d = check_file(f, i)
+            t = d.get("gaze_data/gaze/time_stamp", np.array([]))
+            total += len(t)
+            if len(t) == 0: fail(f"file {i}: no gaze"); continue
+            if not (i <= t[0] and t[-1] < i + 1): fail(f"file {i}: gaze from {t[0]} to {t[-1]}, expected [{i}, {i + 1})")
+            if not monotonic(t): fail(f"file {i}: gaze time_stamp goes back")
+            p3 = d["gaze_data/gaze/gaze_point_3d"]
+            if not (np.isnan(p3[:, 0]).any() and np.isfinite(p3[:, 0]).any()): fail(f"file {i}: gaze_point_3d should be NaN on every other row")
+            for eye, mm, value in ((0, 1, 3.5), (1, 0, 45.0)):
+                dia = d[f"gaze_data/pupil_{eye}/diameter"]
+                if len(dia) != len(t): fail(f"file {i}: pupil_{eye} has {len(dia)} rows, gaze {len(t)}")
+                if not np.all(d[f"gaze_data/pupil_{eye}/diameter_is_mm"] == mm): fail(f"file {i}: pupil_{eye} unit flag")
+                if len(dia) and abs(float(np.mean(dia)) - value) > 0.01: fail(f"file {i}: pupil_{eye} diameter {np.mean(dia)}")
+        msg = f"{len(files)} files, {total} gaze samples"
+        if cli:
+            p = subprocess.run([cli, "metrics", tmp, "--json"], capture_output=True, text=True, timeout=120)
+            if p.returncode: fail(f"fivrs-cli metrics failed ({p.returncode}): {p.stderr[-300:]}"); return msg
+            g = json.loads(p.stdout).get("gaze")
+            if not isinstance(g, dict): fail(f"fivrs-cli metrics --json has no gaze object: {p.stdout[:300]}"); return msg
+            if g.get("samples") != total: fail(f"metrics gaze samples {g.get('samples')}, recorded {total}")
+            fx = g.get("fixations", [])
+            if len(fx) != 8 or any(set(f) != {"start", "duration", "position", "segment"} for f in fx):
+                fail(f"metrics gaze fixations {fx[:3]}... ({len(fx)})")
+            if len(g.get("blinks", [])) != 1: fail(f"metrics gaze blinks {g.get('blinks')}")
+            if g.get("dwell_s") != {}: fail(f"dwell_s without a segmentation camera: {g.get('dwell_s')}")
+            if set(g.get("pupil_diameter_mean", {})) != {"0", "1"}: fail(f"pupil_diameter_mean {g.get('pupil_diameter_mean')}")
+            msg += f", metrics: {len(fx)} fixations"
+        return msg
+
+
 ap = argparse.ArgumentParser()
 ap.add_argument("--writer")
 ap.add_argument("--killed")
 ap.add_argument("--min-seconds", type=float, default=0.0)
+ap.add_argument("--gaze-writer")
+ap.add_argument("--cli")
 a = ap.parse_args()
-msg = check_writer(a.writer) if a.writer else check_killed(a.killed, a.min_seconds)
+if a.gaze_writer: msg = check_gaze(a.gaze_writer, a.cli)
+else: msg = check_writer(a.writer) if a.writer else check_killed(a.killed, a.min_seconds)
 if bad: print("; ".join(bad)[:3000]); sys.exit(1)
 print("ok: " + msg)

@@ -1,0 +1,44 @@
+#pragma once
+// The recording cameras' group of a batch file (INTERFACES.md `/vision_data/continuous_data/`):
+// l_img, r_img, segm (N, H, W, 3) uint8, depth (N, H, W) float32 mm, time (N). Created with the
+// file when the session records cameras (SWMR allows no new datasets later), empty until frames
+// come; a camera that is off keeps its dataset empty. One frame per chunk, written as it
+// arrives: a frame is megabytes, so buffering several would outgrow the file's disk reserve.
+// Images get deflate level 1 without shuffle: measured, higher levels cost several times the
+// CPU for a few percent of size on rendered frames, and shuffle does not help bytes.
+#include <H5Cpp.h>
+
+#include <cstdint>
+#include <string>
+
+#include "core/CameraFrame.h"
+
+namespace fivrs::recording {
+
+class VisionWriter {
+ public:
+  VisionWriter(H5::H5File& file, int width, int height, int gzipLevel = 1);
+  ~VisionWriter();
+  VisionWriter(const VisionWriter&) = delete;
+  VisionWriter& operator=(const VisionWriter&) = delete;
+
+  // Appends one frame; a frame of another size is refused (false): the datasets' H and W are
+  // fixed when the file is made.
+  bool add(const CameraFrame& frame);
+  std::uint64_t frames() const { return rows_; }
+  // Bytes handed to HDF5 so far (uncompressed), for the recorder's reserve accounting.
+  std::uint64_t bytesWritten() const { return bytes_; }
+  void close();
+
+ private:
+  H5::DataSet create(H5::Group& g, const char* name, const H5::DataType& type, hsize_t channels);
+  void append(H5::DataSet& d, const void* data, const H5::DataType& type, hsize_t channels, hsize_t rows);
+
+  int width_, height_, gzip_;
+  H5::Group group_;
+  H5::DataSet left_, right_, segm_, depth_, time_;
+  hsize_t rows_ = 0, leftRows_ = 0, rightRows_ = 0, segmRows_ = 0, depthRows_ = 0;
+  std::uint64_t bytes_ = 0;
+};
+
+}  // namespace fivrs::recording

@@ -1,0 +1,89 @@
+// fivrs-session with an eye tracker: a stand-in Pupil Capture (tests/plugins/pupil_standin.py,
+// the real network protocol) streams gaze; the recording holds it on the session clock, the
+// tracker's loss and return are noted, and the session runs on while the tracker is gone.
+#include <QDir>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include "io/recording/SessionReader.h"
+#include "support/GuiTestMain.h"
+
+namespace {
+
+int freePort() {
+  static int next = 51300 + int(QCoreApplication::applicationPid() % 400);
+  return next += 3;
+}
+
+bool startStandIn(QProcess& p, int port) {
+  p.setProcessChannelMode(QProcess::MergedChannels);
+  p.start("/usr/bin/python3", {FIVRS_PUPIL_STANDIN, "--port", QString::number(port)});
+  if (!p.waitForStarted(5000)) return false;
+  QElapsedTimer t;
+  t.start();
+  while (t.elapsed() < 10000) {
+    if (p.waitForReadyRead(200) && p.readAll().contains("ready")) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+class TestSessionEyeTracking : public QObject {
+  Q_OBJECT
+ private slots:
+  void gazeIsRecordedOnTheSessionClockAcrossATrackerLoss() {
+    QTemporaryDir dir;
+    const int port = freePort();
+    QProcess standIn;
+    QVERIFY(startStandIn(standIn, port));
+    QProcess session;
+    session.setProcessChannelMode(QProcess::MergedChannels);
+    session.start(FIVRS_SESSION_BIN, {"--anatomy", "demo:temporal-bone", "--duration", "14", "--record", dir.filePath("rec"),
+                                      "--participant", "p09", "--eye-tracker", QString("pupil://127.0.0.1:%1").arg(port)});
+    QVERIFY(session.waitForStarted(5000));
+    QTest::qWait(5000);
+    // The tracker goes away for four seconds (the client declares it lost after about two) and
+    // comes back on the same port.
+    standIn.kill();
+    standIn.waitForFinished(3000);
+    QTest::qWait(4000);
+    QCOMPARE(session.state(), QProcess::Running);  // the session runs on without it
+    QProcess again;
+    QVERIFY(startStandIn(again, port));
+    const bool ended = session.waitForFinished(30000);
+    const QByteArray log = session.readAll();
+    QVERIFY2(ended, log.constData());
+    QCOMPARE(session.exitCode(), 0);
+    again.kill();
+    again.waitForFinished(3000);
+    QVERIFY2(log.contains("Eye tracker lost"), log.constData());
+
+    const fivrs::recording::Recording rec = fivrs::recording::readRecording(dir.filePath("rec").toStdString());
+    QVERIFY(rec.gaze.size() > 300);
+    // On the session clock: from near 0 to near the end (14 s of wall time), in order, with a gap
+    // where the tracker was away and samples after it came back.
+    double last = -1, gap = 0;
+    for (const auto& g : rec.gaze) {
+      QVERIFY(g.time >= last);
+      if (last >= 0) gap = std::max(gap, g.time - last);
+      last = g.time;
+    }
+    QVERIFY2(rec.gaze.front().time < 3.0, qPrintable(QString::number(rec.gaze.front().time)));
+    QVERIFY2(last > 11.0 && last < 15.5,  // the duration timer starts after the session clock
+             qPrintable(QString::number(last)));
+    QVERIFY2(gap > 3.0, qPrintable(QString::number(gap)));
+    QVERIFY(!rec.pupil.empty());
+    int connected = 0, lost = 0;
+    for (const auto& e : rec.events) {
+      connected += e.kind == "eye_tracker_connected";
+      lost += e.kind == "eye_tracker_lost";
+    }
+    QCOMPARE(connected, 2);
+    QCOMPARE(lost, 1);
+  }
+};
+
+FIVRS_GUI_TEST_MAIN(TestSessionEyeTracking)
+#include "test_session_eyetracking.moc"
