@@ -1,6 +1,8 @@
 // Camera frames for the recording benchmarks: rendered-looking synthetic images and the writer
 // that stores them the way the recorder stores its rows.
 #include "RecordBench.h"
+#include "core/CameraFrame.h"
+#include "io/recording/VisionWriter.h"
 
 namespace fivrs::bench::record {
 namespace {
@@ -11,10 +13,7 @@ namespace {
 // drapes around the opening, and the burr and its shaft moving from frame to frame.
 
 
-struct Frame {
-  std::vector<uint8_t> left, right, segm;  // kH * kW * 3
-  std::vector<float> depth;                // kH * kW
-};
+using Frame = CameraFrame;
 
 double hash2(int x, int y) {
   uint32_t h = static_cast<uint32_t>(x) * 374761393u + static_cast<uint32_t>(y) * 668265263u;
@@ -31,10 +30,12 @@ double valueNoise(double x, double y) {
 
 Frame renderFrame(int index) {
   Frame f;
+  f.width = kW;
+  f.height = kH;
   f.left.resize(std::size_t(kW) * kH * 3);
   f.right.resize(f.left.size());
-  f.segm.resize(f.left.size());
-  f.depth.resize(std::size_t(kW) * kH);
+  f.segmentation.resize(f.left.size());
+  f.depthMm.resize(std::size_t(kW) * kH);
   const double phase = 0.4 * index;
   const double bx = 16 + 6 * std::sin(phase), by = 12 + 4 * std::cos(0.7 * phase), br = 2.0;
   auto groove = [](double x, double y) { return y - (12 + 3 * std::sin(0.3 * x)); };
@@ -99,16 +100,16 @@ Frame renderFrame(int index) {
         }
         for (int c = 0; c < 3; ++c) img[p * 3 + c] = static_cast<uint8_t>(std::clamp(rgb[c], 0.0, 1.0) * 255.0 + 0.5);
         if (eye == 0) {
-          std::memcpy(&f.segm[p * 3], label, 3);
-          f.depth[p] = depth;
+          std::memcpy(&f.segmentation[p * 3], label, 3);
+          f.depthMm[p] = depth;
         }
       }
   }
   return f;
 }
 
-const std::vector<Frame>& frames() {
-  static const std::vector<Frame> all = [] {
+std::vector<Frame>& frames() {
+  static std::vector<Frame> all = [] {
     std::vector<Frame> v;
     for (int i = 0; i < 12; ++i) v.push_back(renderFrame(i));
     return v;
@@ -116,77 +117,29 @@ const std::vector<Frame>& frames() {
   return all;
 }
 
-// Writes frames the way the recorder writes its rows (there is no camera path in it yet): an HDF5
-// file in SWMR mode (libver latest, every dataset created first), extendable chunked datasets
-// with the recorder's compression (StorageLayout: deflate 4 + shuffle), one frame per chunk,
-// flushed every 0.5 s of wall time.
-class VisionWriter {
+// The recorder's own camera writer (io/recording/VisionWriter) in a file of its own, in SWMR
+// mode like a batch file, flushed every 0.5 s of wall time.
+class VisionFile {
  public:
-  explicit VisionWriter(const std::string& path,
-                        recording::ColumnLayout layout = recording::StorageLayout{}.continuous) {
-    file_ = H5::H5File(path, H5F_ACC_EXCL, H5::FileCreatPropList::DEFAULT, recording::fileAccess(true));
-    H5::Group g = recording::ensureGroup(file_, "/vision_data/continuous_data");
-    left_ = create(g, "l_img", H5::PredType::NATIVE_UINT8, 3, layout);
-    right_ = create(g, "r_img", H5::PredType::NATIVE_UINT8, 3, layout);
-    segm_ = create(g, "segm", H5::PredType::NATIVE_UINT8, 3, layout);
-    depth_ = create(g, "depth", H5::PredType::NATIVE_FLOAT, 0, layout);
-    const hsize_t dims[1] = {0}, maxDims[1] = {H5S_UNLIMITED}, chunk[1] = {layout.chunkRows};
-    H5::DSetCreatPropList p;
-    p.setChunk(1, chunk);
-    if (layout.shuffle && layout.gzipLevel > 0) p.setShuffle();
-    if (layout.gzipLevel > 0) p.setDeflate(layout.gzipLevel);
-    time_ = g.createDataSet("time", H5::PredType::NATIVE_DOUBLE, H5::DataSpace(1, dims, maxDims), p);
+  explicit VisionFile(const std::string& path, int gzipLevel = 1)
+      : file_(path, H5F_ACC_EXCL, H5::FileCreatPropList::DEFAULT, recording::fileAccess(true)),
+        writer_(file_, kW, kH, gzipLevel) {
     if (H5Fstart_swmr_write(file_.getId()) < 0) throw std::runtime_error("H5Fstart_swmr_write failed");
   }
-  void write(double time, const Frame& f) {
-    append(left_, f.left.data(), H5::PredType::NATIVE_UINT8, 3);
-    append(right_, f.right.data(), H5::PredType::NATIVE_UINT8, 3);
-    append(segm_, f.segm.data(), H5::PredType::NATIVE_UINT8, 3);
-    append(depth_, f.depth.data(), H5::PredType::NATIVE_FLOAT, 0);
-    const hsize_t n[1] = {rows_ + 1}, start[1] = {rows_}, one[1] = {1};
-    time_.extend(n);
-    H5::DataSpace fs = time_.getSpace();
-    fs.selectHyperslab(H5S_SELECT_SET, one, start);
-    time_.write(&time, H5::PredType::NATIVE_DOUBLE, H5::DataSpace(1, one), fs);
-    ++rows_;
+  void write(double time, Frame& f) {
+    f.time = time;
+    writer_.add(f);
   }
   void flush() { file_.flush(H5F_SCOPE_GLOBAL); }
   void close() {
-    left_.close();
-    right_.close();
-    segm_.close();
-    depth_.close();
-    time_.close();
+    writer_.close();
     file_.close();
   }
 
  private:
-  static H5::DataSet create(H5::Group& g, const char* name, const H5::DataType& type, hsize_t channels,
-                            const recording::ColumnLayout& layout) {
-    const int rank = channels ? 4 : 3;
-    const hsize_t dims[4] = {0, kH, kW, channels}, maxDims[4] = {H5S_UNLIMITED, kH, kW, channels};
-    const hsize_t chunk[4] = {1, kH, kW, channels};
-    H5::DSetCreatPropList p;
-    p.setChunk(rank, chunk);
-    if (layout.shuffle && layout.gzipLevel > 0) p.setShuffle();
-    if (layout.gzipLevel > 0) p.setDeflate(layout.gzipLevel);
-    p.setFillTime(H5D_FILL_TIME_ALLOC);
-    return g.createDataSet(name, type, H5::DataSpace(rank, dims, maxDims), p);
-  }
-  void append(H5::DataSet& d, const void* data, const H5::DataType& type, hsize_t channels) {
-    const int rank = channels ? 4 : 3;
-    const hsize_t n[4] = {rows_ + 1, kH, kW, channels}, start[4] = {rows_, 0, 0, 0}, count[4] = {1, kH, kW, channels};
-    d.extend(n);
-    H5::DataSpace fs = d.getSpace();
-    fs.selectHyperslab(H5S_SELECT_SET, count, start);
-    d.write(data, type, H5::DataSpace(rank, count), fs);
-  }
   H5::H5File file_;
-  H5::DataSet left_, right_, segm_, depth_, time_;
-  hsize_t rows_ = 0;
+  recording::VisionWriter writer_;
 };
-
-
 
 }  // namespace
 
@@ -197,8 +150,8 @@ VisionResult writeVision(const std::string& path, double rateHz, double duration
   const double cpu0 = threadCpu();
   try {
     recording::QuietHdf5Errors quiet;
-    VisionWriter w(path);
-    const auto& all = frames();
+    VisionFile w(path);
+    auto& all = frames();
     const int count = static_cast<int>(std::lround(duration * rateHz));
     auto lastFlush = start;
     std::this_thread::sleep_until(start);
@@ -232,13 +185,13 @@ VisionResult writeVision(const std::string& path, double rateHz, double duration
 
 FrameCost frameCost(int level) {
   QTemporaryDir dir;
-  const auto& all = frames();
+  auto& all = frames();
   const std::string path = dir.filePath("f.h5").toStdString();
   FrameCost res;
   const double cpu0 = threadCpu();
   try {
     recording::QuietHdf5Errors quiet;
-    VisionWriter w(path, {1, level, level > 0});
+    VisionFile w(path, level);
     for (std::size_t n = 0; n < all.size(); ++n) w.write(double(n), all[n]);
     w.close();
   } catch (const std::exception&) {

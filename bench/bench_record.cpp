@@ -2,8 +2,8 @@
 //   record_cpu_share_10hz, record_cpu_share_30hz: CPU of the recording (one core = 1) while a
 //       session is recorded in real time: 1 kHz poses + forces, removals and events from a real
 //       drilling run, plus two 640x480 RGB images, a depth and a segmentation image per frame at
-//       10 Hz (FIVRS's rate) or 30 Hz. The recorder has no camera path yet, so the images are
-//       written by this file's own writer, modelled on the recorder (see VisionWriter).
+//       10 Hz (FIVRS's rate) or 30 Hz. The images go through the recorder's camera writer
+//       (io/recording/VisionWriter) in a thread of their own (RecordCamera.cpp).
 //   record_size_ratio_vs_gzip6: the recorder's bytes per simulated minute over the same data
 //       written plainly (raw little-endian arrays, one gzip-6 stream).
 //   record_replay_load_s_20min: readRecording() of a 20-minute session.
@@ -249,13 +249,13 @@ Figure cpuShare(int hz) {
                   .arg(num(r.simSeconds))
                   .arg(num(r.wall));
   if (hz == 10) {
-    static const FrameCost d1 = frameCost(1), d0 = frameCost(0);
-    behind += QString(" Per frame, written back to back by the same writer: deflate 4 + shuffle %1 ms CPU, %2 MB; "
-                      "deflate 1 + shuffle %3 ms, %4 MB; uncompressed %5 ms, %6 MB (raw %7 MB).")
+    static const FrameCost d4 = frameCost(4), d0 = frameCost(0);
+    behind += QString(" Per frame, written back to back by the same writer: the recorder's deflate 1 + shuffle %1 ms CPU, %2 MB; "
+                      "deflate 4 + shuffle %3 ms, %4 MB; uncompressed %5 ms, %6 MB (raw %7 MB).")
                   .arg(num(1e3 * r.imageCpu / std::max(1, r.vision.written)))
                   .arg(num(r.vision.bytes / 1e6 / std::max(1, r.vision.written)))
-                  .arg(num(d1.cpuMs))
-                  .arg(num(d1.mb))
+                  .arg(num(d4.cpuMs))
+                  .arg(num(d4.mb))
                   .arg(num(d0.cpuMs))
                   .arg(num(d0.mb))
                   .arg(num(kW * kH * 13 / 1e6));
@@ -265,10 +265,9 @@ Figure cpuShare(int hz) {
   const QString note =
       QString("CPU seconds per second of session (1 = one core) of recording %1 s paced in real time: %2; plus %3 Hz "
               "camera frames (two 640x480 RGB, a 640x480 float32 depth and an RGB segmentation, rendered-looking "
-              "synthetic frames). The recorder has no camera path yet, so the frames are written by the "
-              "benchmark's own writer modelled on the recorder (SWMR HDF5 file, /vision_data/continuous_data "
-              "l_img/r_img/segm/depth/time, one frame per chunk, the recorder's deflate 4 + shuffle, flushed every "
-              "0.5 s), in its own thread of the same process. Value = recorder (%4: thread %5 s from "
+              "synthetic frames), written by the recorder's camera writer (io/recording/VisionWriter: "
+              "/vision_data/continuous_data l_img/r_img/segm/depth/time, one frame per chunk, deflate 1 + shuffle) into a SWMR "
+              "file of their own flushed every 0.5 s, in their own thread of the same process. Value = recorder (%4: thread %5 s from "
               "/proc/self/task/<tid>/schedstat + start() %6 s + stop() %7 s) + image writer (%8, "
               "CLOCK_THREAD_CPUTIME_ID, %9 frames, worst frame %10 ms, %11 MB/s on disk). Physics-only "
               "share %4; goal <= 0.10 at 10 Hz (the rate FIVRS recorded at). Recorder backlog seen: <= %12 "

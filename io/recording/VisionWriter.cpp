@@ -26,7 +26,10 @@ H5::DataSet VisionWriter::create(H5::Group& g, const char* name, const H5::DataT
   const hsize_t chunk[4] = {1, h, w, channels};
   H5::DSetCreatPropList p;
   p.setChunk(rank, chunk);
-  if (gzip_ > 0) p.setDeflate(gzip_);
+  if (gzip_ > 0) {
+    p.setShuffle();
+    p.setDeflate(gzip_);
+  }
   return g.createDataSet(name, type, H5::DataSpace(rank, dims, maxDims), p);
 }
 

@@ -4,8 +4,9 @@
 // file when the session records cameras (SWMR allows no new datasets later), empty until frames
 // come; a camera that is off keeps its dataset empty. One frame per chunk, written as it
 // arrives: a frame is megabytes, so buffering several would outgrow the file's disk reserve.
-// Images get deflate level 1 without shuffle: measured, higher levels cost several times the
-// CPU for a few percent of size on rendered frames, and shuffle does not help bytes.
+// Compression by measurement (fivrs-bench record_cpu_share, rendered-looking 640x480 frames):
+// deflate 1 + shuffle 46 ms CPU and 1.0 MB per frame; deflate 4 + shuffle 54 ms, 0.9 MB;
+// without shuffle both cost more (56 / 100 ms); uncompressed 5 ms but 4.0 MB.
 #include <H5Cpp.h>
 
 #include <cstdint>
