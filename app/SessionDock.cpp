@@ -15,6 +15,7 @@
 #include <QScreen>
 #include <QStandardPaths>
 #include <QVBoxLayout>
+#include <cmath>
 
 #include "SessionSupervisor.h"
 #include "session/ControlProtocol.h"
@@ -83,12 +84,16 @@ SessionDock::SessionDock(Document* document, SessionSupervisor* supervisor, QWid
   stop_ = new QPushButton(tr("Stop"));
   recordToggle_ = new QPushButton(tr("Stop recording"));
   reset_ = new QPushButton(tr("Reset anatomy"));
+  calibrate_ = new QPushButton(tr("Calibrate eyes"));
+  calibrate_->setToolTip(tr("Run the 9-target eye-tracker calibration and validation in the session"));
   auto* buttons = new QHBoxLayout;
-  for (QPushButton* b : {start_, stop_, recordToggle_, reset_}) buttons->addWidget(b);
+  for (QPushButton* b : {start_, stop_, recordToggle_, reset_, calibrate_}) buttons->addWidget(b);
   state_ = new QLabel(SessionSupervisor::stateText(supervisor_->state()));
   state_->setStyleSheet("font-weight: bold");
   live_ = new QLabel;
   live_->setWordWrap(true);
+  eyes_ = new QLabel;
+  eyes_->setWordWrap(true);
   warning_ = new QLabel;
   warning_->setStyleSheet("color: #c62828; font-weight: bold");
   log_ = new QPlainTextEdit;
@@ -100,6 +105,7 @@ SessionDock::SessionDock(Document* document, SessionSupervisor* supervisor, QWid
   layout->addLayout(buttons);
   layout->addWidget(state_);
   layout->addWidget(live_);
+  layout->addWidget(eyes_);
   layout->addWidget(warning_);
   layout->addWidget(log_, 1);
 
@@ -113,6 +119,7 @@ SessionDock::SessionDock(Document* document, SessionSupervisor* supervisor, QWid
   connect(start_, &QPushButton::clicked, this, &SessionDock::onStart);
   connect(stop_, &QPushButton::clicked, this, [this] { supervisor_->stop(); });
   connect(reset_, &QPushButton::clicked, this, [this] { supervisor_->sendCommand(session::command::kReset); });
+  connect(calibrate_, &QPushButton::clicked, this, [this] { supervisor_->sendCommand(session::command::kCalibrate); });
   connect(recordToggle_, &QPushButton::clicked, this, [this] {
     if (supervisor_->status().recording) supervisor_->sendCommand(session::command::kStopRecording);
     else supervisor_->sendCommand(session::command::kStartRecording,
@@ -223,7 +230,11 @@ void SessionDock::onStateChanged() {
   stop_->setEnabled(running);
   recordToggle_->setEnabled(running);
   reset_->setEnabled(running);
-  if (!running) warning_->clear();
+  calibrate_->setEnabled(running && !supervisor_->options().eyeTracker.isEmpty());
+  if (!running) {
+    warning_->clear();
+    eyes_->clear();
+  }
 }
 
 void SessionDock::onStatus() {
@@ -240,6 +251,16 @@ void SessionDock::onStatus() {
   recordToggle_->setToolTip(s.recording ? tr("Close the recording; drilling goes on")
                                         : tr("Restart on the intact anatomy and record (a recording always starts intact)"));
   warning_->setText(s.warning.isEmpty() ? s.status : s.warning);
+  if (s.eyeState.isEmpty()) {
+    eyes_->clear();
+  } else {
+    QString text = tr("Eye tracker: %1, %2 gaze samples").arg(s.eyeState).arg(s.eyeSamples);
+    if (s.calibrating) text += tr(", calibrating");
+    if (std::isfinite(s.validationDeg)) text += tr(", validation %1 deg").arg(s.validationDeg, 0, 'f', 2);
+    if (s.eyeState != "connected" && !s.eyeMessage.isEmpty()) text += " - " + s.eyeMessage;
+    eyes_->setText(text);
+    eyes_->setStyleSheet(s.eyeState == "connected" ? QString() : "color: #b26a00");
+  }
 }
 
 void SessionDock::appendLog(const QString& line) {

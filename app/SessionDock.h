@@ -34,6 +34,8 @@ class SessionDock : public QWidget {
   QPushButton* stopButton() const { return stop_; }
   QLabel* stateLabel() const { return state_; }
   QLabel* statusLabel() const { return live_; }
+  QLabel* eyeTrackerLabel() const { return eyes_; }
+  QPushButton* calibrateButton() const { return calibrate_; }
   QPlainTextEdit* log() const { return log_; }
   QLineEdit* participant() const { return participant_; }
   QLineEdit* recordFolder() const { return folder_; }
@@ -65,6 +67,8 @@ class SessionDock : public QWidget {
   QPushButton* stop_;
   QPushButton* recordToggle_;
   QPushButton* reset_;
+  QPushButton* calibrate_;
+  QLabel* eyes_;
   QLabel* state_;
   QLabel* live_;
   QLabel* warning_;

@@ -174,6 +174,12 @@ void SessionSupervisor::onMessage(const QJsonObject& m) {
     status_.warning = m.value("warning").toString();
     status_.status = m.value("status").toString();
     status_.sessionTimeS = m.value("time_s").toDouble();
+    const QJsonObject eyes = m.value("eye_tracker").toObject();
+    status_.eyeState = eyes.value("state").toString();
+    status_.eyeMessage = eyes.value("message").toString();
+    status_.eyeSamples = eyes.value("gaze_samples").toInteger();
+    status_.calibrating = eyes.value("calibrating").toBool();
+    if (eyes.contains("validation_deg")) status_.validationDeg = eyes.value("validation_deg").toDouble();
     emit statusUpdated();
   } else if (type == "reply") {
     emit commandReplied(m.value("id").toInt(), m.value("ok").toBool(), m.value("message").toString());

@@ -11,6 +11,7 @@
 #include <QProcess>
 #include <QStringList>
 #include <QTimer>
+#include <limits>
 
 #include "session/SessionOptions.h"
 
@@ -35,6 +36,12 @@ class SessionSupervisor : public QObject {
     QStringList recordingFiles;
     QString burr, warning, status;
     double sessionTimeS = 0;
+    // The eye tracker's, when the session has one: its state ("connected"...), message, gaze
+    // samples so far, whether the calibration runs, and the last validation accuracy (NaN: none).
+    QString eyeState, eyeMessage;
+    qint64 eyeSamples = 0;
+    bool calibrating = false;
+    double validationDeg = std::numeric_limits<double>::quiet_NaN();
   };
 
   explicit SessionSupervisor(QObject* parent = nullptr);

@@ -27,3 +27,6 @@ fivrs_add_test(test_session_eyetracking SOURCES session/test_session_eyetracking
 target_compile_definitions(test_session_eyetracking PRIVATE FIVRS_SESSION_BIN="$<TARGET_FILE:fivrs-session>"
   FIVRS_PUPIL_STANDIN="${FIVRS_SOURCE_DIR}/tests/plugins/pupil_standin.py")
 add_dependencies(test_session_eyetracking fivrs-session)
+fivrs_add_test(test_session_outputs SOURCES session/test_session_outputs.cpp LIBS fivrs_app GUI)
+target_compile_definitions(test_session_outputs PRIVATE FIVRS_SESSION_BIN="$<TARGET_FILE:fivrs-session>")
+add_dependencies(test_session_outputs fivrs-session)

@@ -3,9 +3,12 @@
 // tracker's loss and return are noted, and the session runs on while the tracker is gone.
 #include <QDir>
 #include <QProcess>
+#include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "app/SessionSupervisor.h"
+#include "app/session/ControlProtocol.h"
 #include "io/recording/SessionReader.h"
 #include "support/GuiTestMain.h"
 
@@ -82,6 +85,33 @@ class TestSessionEyeTracking : public QObject {
     }
     QCOMPARE(connected, 2);
     QCOMPARE(lost, 1);
+  }
+
+  // What the Session dock shows comes from the heartbeat: the tracker's state and samples, the
+  // calibration running (it starts on the first connection) and the calibrate command.
+  void theWorkstationSeesTheTracker() {
+    const int port = freePort();
+    QProcess standIn;
+    QVERIFY(startStandIn(standIn, port));
+    fivrs::SessionSupervisor s;
+    s.setExecutable(FIVRS_SESSION_BIN);
+    fivrs::session::SessionOptions o;
+    o.anatomy = "demo:temporal-bone";
+    o.participant = "p10";
+    o.eyeTracker = QString("pupil://127.0.0.1:%1").arg(port);
+    QString error;
+    QVERIFY2(s.start(o, &error), qPrintable(error));
+    QTRY_VERIFY_WITH_TIMEOUT(s.status().eyeState == "connected" && s.status().eyeSamples > 50, 60000);
+    QVERIFY(s.status().calibrating);
+    QSignalSpy replies(&s, &fivrs::SessionSupervisor::commandReplied);
+    const int id = s.sendCommand(fivrs::session::command::kCalibrate);
+    QVERIFY(replies.wait(5000));
+    QCOMPARE(replies[0][0].toInt(), id);
+    QVERIFY(replies[0][1].toBool());
+    s.stop();
+    QTRY_COMPARE_WITH_TIMEOUT(s.state(), fivrs::SessionSupervisor::State::Ended, 20000);
+    standIn.kill();
+    standIn.waitForFinished(3000);
   }
 };
 
