@@ -85,25 +85,17 @@ class TestSessionSupervisor : public QObject {
     QVERIFY(rec.burrChanges.size() >= 1);
   }
 
-  void detectsACrashWithinTwoSeconds() {
-    QTemporaryDir dir;
-    SessionSupervisor s;
-    s.setExecutable(FIVRS_SESSION_BIN);
-    QString error;
-    QVERIFY2(s.start(demoOptions(dir.filePath("rec")), &error), qPrintable(error));
-    waitRunningAndRecording(s);
-    QSignalSpy checked(&s, &SessionSupervisor::recordingChecked);
-    QElapsedTimer t;
-    t.start();
-    ::kill(pid_t(s.pid()), SIGKILL);
-    QVERIFY(waitFor([&] { return s.state() == State::Crashed; }, 5000));
-    QVERIFY2(t.elapsed() < 2000, qPrintable(QString::number(t.elapsed())));
-    QVERIFY(checked.count() == 1 || checked.wait(5000));
-    QCOMPARE(checked[0][0].toInt(), checked[0][1].toInt());  // every file readable
-    QVERIFY(checked[0][1].toInt() >= 1);
+  // A crash (SIGKILL) and a hang (SIGSTOP: no heartbeat, no exit) are both seen within 2 s, the
+  // recording files still open, and the user can start again.
+  void detectsAFailureWithinTwoSecondsAndRestarts_data() {
+    QTest::addColumn<int>("signal");
+    QTest::addColumn<State>("expected");
+    QTest::newRow("crash") << int(SIGKILL) << State::Crashed;
+    QTest::newRow("hang") << int(SIGSTOP) << State::Hung;
   }
-
-  void detectsAHangWithinTwoSecondsAndRestarts() {
+  void detectsAFailureWithinTwoSecondsAndRestarts() {
+    QFETCH(int, signal);
+    QFETCH(State, expected);
     QTemporaryDir dir;
     SessionSupervisor s;
     s.setExecutable(FIVRS_SESSION_BIN);
@@ -113,13 +105,13 @@ class TestSessionSupervisor : public QObject {
     QSignalSpy checked(&s, &SessionSupervisor::recordingChecked);
     QElapsedTimer t;
     t.start();
-    ::kill(pid_t(s.pid()), SIGSTOP);  // frozen: no heartbeat, no exit
-    QVERIFY(waitFor([&] { return s.state() == State::Hung; }, 5000));
+    ::kill(pid_t(s.pid()), signal);
+    QVERIFY(waitFor([&] { return s.state() == expected; }, 5000));
     QVERIFY2(t.elapsed() < 2000, qPrintable(QString::number(t.elapsed())));
     QVERIFY(waitFor([&] { return !s.running(); }, 5000));
     QVERIFY(checked.count() == 1 || checked.wait(5000));
-    QCOMPARE(checked[0][0].toInt(), checked[0][1].toInt());
-    // The user can start again.
+    QCOMPARE(checked[0][0].toInt(), checked[0][1].toInt());  // every file readable
+    QVERIFY(checked[0][1].toInt() >= 1);
     QVERIFY2(s.start(demoOptions(dir.filePath("rec2")), &error), qPrintable(error));
     QVERIFY(waitFor([&] { return s.state() == State::Running; }, 60000));
     s.stop();
