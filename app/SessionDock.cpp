@@ -52,7 +52,8 @@ SessionDock::SessionDock(Document* document, SessionSupervisor* supervisor, QWid
   for (double d : sim::kBurrDiametersMm)
     for (const char* type : {"cutting", "diamond"}) startBurr_->addItem(QString("%1 mm %2").arg(d).arg(type), QString("%1:%2").arg(d).arg(type));
   startBurr_->setCurrentIndex(4);  // 4 mm cutting
-  form->addRow(tr("First burr"), startBurr_);
+  startBurr_->setToolTip(tr("The burr mounted at the start; while the session runs, choosing one mounts it"));
+  form->addRow(tr("Burr"), startBurr_);
   output_ = new QComboBox;
   output_->addItem(tr("Desktop window"), "window");
   output_->addItem(tr("Head-mounted display"), "hmd");
@@ -119,6 +120,12 @@ SessionDock::SessionDock(Document* document, SessionSupervisor* supervisor, QWid
   connect(start_, &QPushButton::clicked, this, &SessionDock::onStart);
   connect(stop_, &QPushButton::clicked, this, [this] { supervisor_->stop(); });
   connect(reset_, &QPushButton::clicked, this, [this] { supervisor_->sendCommand(session::command::kReset); });
+  // During a session the burr box changes the mounted burr (sizes of the session's set only).
+  connect(startBurr_, &QComboBox::activated, this, [this] {
+    if (!supervisor_->running()) return;
+    const QStringList b = startBurr_->currentData().toString().split(':');
+    supervisor_->sendCommand(session::command::kBurr, {{"burr_mm", b[0].toDouble()}, {"burr_type", b[1]}});
+  });
   connect(calibrate_, &QPushButton::clicked, this, [this] { supervisor_->sendCommand(session::command::kCalibrate); });
   connect(recordToggle_, &QPushButton::clicked, this, [this] {
     if (supervisor_->status().recording) supervisor_->sendCommand(session::command::kStopRecording);

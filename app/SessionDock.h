@@ -40,6 +40,7 @@ class SessionDock : public QWidget {
   QLineEdit* participant() const { return participant_; }
   QLineEdit* recordFolder() const { return folder_; }
   QComboBox* output() const { return output_; }
+  QComboBox* burr() const { return startBurr_; }
 
  private:
   void refreshDatasets();

@@ -75,6 +75,12 @@ class TestSessionDock : public QObject {
     QTRY_VERIFY_WITH_TIMEOUT(dock.statusLabel()->text().contains("recording:"), 20000);
     QVERIFY(dock.statusLabel()->text().contains("frames/s"));
     QVERIFY(dock.log()->toPlainText().contains("Session connected"));
+    // Choosing a burr while it runs mounts it in the session.
+    const int diamond2 = dock.burr()->findData("2:diamond");
+    QVERIFY(diamond2 >= 0);
+    dock.burr()->setCurrentIndex(diamond2);
+    emit dock.burr()->activated(diamond2);
+    QTRY_VERIFY_WITH_TIMEOUT(dock.statusLabel()->text().contains("2 mm diamond"), 10000);
     dock.stopButton()->click();
     QTRY_COMPARE_WITH_TIMEOUT(dock.stateLabel()->text(), SessionSupervisor::stateText(SessionSupervisor::State::Ended), 20000);
     QVERIFY(dock.startButton()->isEnabled());
