@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <memory>
 
 namespace fivrs::sim {
 
@@ -163,6 +164,42 @@ std::vector<double> dwellPerSegment(const std::vector<GazeSample>& gaze, const G
   return dwell;
 }
 
+namespace {
+
+// The segment most of samples [first, first + count) look at; ties to the one reached first.
+int majoritySegment(const std::vector<GazeSample>& s, std::size_t first, std::size_t count,
+                    const GazeSegmentFunction& segmentAt) {
+  std::vector<std::pair<int, std::size_t>> votes;  // in the order first reached (few entries)
+  for (std::size_t k = first; k < std::min(first + count, s.size()); ++k) {
+    const int segment = segmentAt(s[k].time, s[k].normX, s[k].normY);
+    auto it = std::find_if(votes.begin(), votes.end(), [&](const auto& v) { return v.first == segment; });
+    if (it == votes.end()) votes.emplace_back(segment, 1);
+    else ++it->second;
+  }
+  int best = -1;
+  std::size_t most = 0;
+  for (const auto& [segment, n] : votes)
+    if (n > most) best = segment, most = n;
+  return best;
+}
+
+}  // namespace
+
+void assignFixationSegments(std::vector<Fixation>& fixations, const std::vector<GazeSample>& gaze,
+                            const GazeSegmentFunction& segmentAt, const std::vector<std::string>& segmentNames,
+                            const GazeAnalysisOptions& o) {
+  if (!segmentAt) return;
+  // The samples detectFixations worked on: a fixation is `samples` consecutive ones from `start`.
+  const std::vector<GazeSample> s = validSorted(gaze, o.minConfidence);
+  for (Fixation& f : fixations) {
+    const auto first = std::lower_bound(s.begin(), s.end(), f.start,
+                                        [](const GazeSample& a, double t) { return a.time < t; });
+    f.segment = majoritySegment(s, std::size_t(first - s.begin()), f.samples, segmentAt);
+    if (f.segment >= 0 && std::size_t(f.segment) < segmentNames.size()) f.segmentName = segmentNames[std::size_t(f.segment)];
+    else f.segment = -1, f.segmentName.clear();
+  }
+}
+
 GazeMetrics analyseGaze(std::vector<GazeSample> gaze, const std::vector<PupilSample>& pupil,
                         const GazeSegmentFunction& segmentAt, const std::vector<std::string>& segmentNames,
                         const GazeAnalysisOptions& o) {
@@ -175,16 +212,41 @@ GazeMetrics analyseGaze(std::vector<GazeSample> gaze, const std::vector<PupilSam
   m.blinks = detectBlinks(gaze, o);
   m.pupils = pupilSeries(pupil, o);
   if (segmentAt) {
-    for (Fixation& f : m.fixations) {
-      f.segment = segmentAt(f.start + f.duration / 2, f.x, f.y);
-      if (f.segment >= 0 && std::size_t(f.segment) < segmentNames.size()) f.segmentName = segmentNames[std::size_t(f.segment)];
-      else f.segment = -1;
-    }
+    assignFixationSegments(m.fixations, gaze, segmentAt, segmentNames, o);
     const std::vector<double> dwell = dwellPerSegment(gaze, segmentAt, segmentNames.size(), o);
-    for (std::size_t k = 0; k < dwell.size(); ++k)
-      if (dwell[k] > 0) m.dwellS.emplace_back(segmentNames[k], dwell[k]);
+    // Per name: two segments of one name (one per label layer, say) are one structure to a reader.
+    for (std::size_t k = 0; k < dwell.size(); ++k) {
+      if (!(dwell[k] > 0)) continue;
+      auto it = std::find_if(m.dwellS.begin(), m.dwellS.end(), [&](const auto& d) { return d.first == segmentNames[k]; });
+      if (it == m.dwellS.end()) m.dwellS.emplace_back(segmentNames[k], dwell[k]);
+      else it->second += dwell[k];
+    }
   }
   return m;
+}
+
+bool gazePixel(double normX, double normY, int width, int height, int* col, int* row) {
+  if (width <= 0 || height <= 0 || !(normX >= 0 && normX <= 1 && normY >= 0 && normY <= 1)) return false;
+  *col = std::min(width - 1, int(normX * width));
+  *row = std::min(height - 1, int((1.0 - normY) * height));
+  return true;
+}
+
+GazeSegmentFunction sampleSegmentFunction(const std::vector<GazeSample>& gaze, const std::vector<int>& segment) {
+  struct Entry {
+    double time, x, y;
+    int segment;
+  };
+  auto table = std::make_shared<std::vector<Entry>>();
+  for (std::size_t k = 0; k < std::min(gaze.size(), segment.size()); ++k)
+    table->push_back({gaze[k].time, gaze[k].normX, gaze[k].normY, segment[k]});
+  std::stable_sort(table->begin(), table->end(), [](const Entry& a, const Entry& b) { return a.time < b.time; });
+  return [table](double t, double x, double y) {
+    auto it = std::lower_bound(table->begin(), table->end(), t, [](const Entry& e, double v) { return e.time < v; });
+    for (; it != table->end() && it->time == t; ++it)
+      if (it->x == x && it->y == y) return it->segment;
+    return -1;
+  };
 }
 
 LabelImageSegmentMap::LabelImageSegmentMap(std::unordered_map<uint32_t, int> lookup) : lookup_(std::move(lookup)) {}
@@ -206,9 +268,8 @@ int LabelImageSegmentMap::segmentAt(double time, double normX, double normY) con
   // The newest frame at or before `time`.
   auto it = std::upper_bound(frames_.begin(), frames_.end(), time, [](double t, const Frame& f) { return t < f.time; });
   const LabelImage& image = (it == frames_.begin() ? it : std::prev(it))->image;
-  if (normX < 0 || normX > 1 || normY < 0 || normY > 1) return -1;  // gaze beyond the image
-  const int col = std::min(image.width - 1, int(normX * image.width));
-  const int row = std::min(image.height - 1, int((1.0 - normY) * image.height));
+  int col = 0, row = 0;
+  if (!gazePixel(normX, normY, image.width, image.height, &col, &row)) return -1;  // gaze beyond the image
   const auto found = lookup_.find(image.labels[std::size_t(row) * std::size_t(image.width) + std::size_t(col)]);
   return found == lookup_.end() ? -1 : found->second;
 }

@@ -1,8 +1,9 @@
 #pragma once
 // Eye-tracking analysis of one session (plain C++, no widgets): fixations by dispersion (I-DT,
 // Salvucci & Goldberg 2000), blinks from confidence drops, pupil diameter per eye, and dwell
-// time per segment through a function that says which segment a gaze point looks at (the
-// session makes one from the segmentation camera's label image: LabelImageSegmentMap below).
+// time per segment through a function that says which segment a gaze point looks at (a live
+// session makes one from the segmentation camera's label images: LabelImageSegmentMap below; a
+// recording from its recorded frames: io/recording/GazeSegmentation.h + sampleSegmentFunction).
 //
 // Definitions:
 // - valid sample: confidence >= minConfidence. Only valid samples make fixations, dwell and
@@ -17,7 +18,12 @@
 //   sample's time - start; kept when minBlinkS <= duration <= maxBlinkS and the tracker sent
 //   samples throughout (no gap over maxGapS: a silent tracker is no blink).
 // - dwell: each valid sample counts the time to the next sample (at most maxGapS) for the
-//   segment it looks at.
+//   segment it looks at; segments of one name are summed under that name.
+// - fixation segment: the segment most of the fixation's samples look at (each sample at its own
+//   time and position, as dwell counts them; "none" is a candidate too, so a fixation mostly on
+//   the background has none); a tie goes to the one its samples reach first. Per sample rather
+//   than the centroid, so that a fixation's segment is where most of its dwell went, and the
+//   segment function is only ever asked about recorded samples (sampleSegmentFunction below).
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -72,6 +78,9 @@ struct GazeMetrics {
   std::vector<Blink> blinks;
   std::vector<std::pair<std::string, double>> dwellS;  // segment name -> s, only segments looked at
   std::vector<PupilSeries> pupils;                      // by eye
+  // What limits the segment figures (segment colours shared, gaze without segmentation frames...),
+  // for the reader; copied from MetricsInput::gazeNotes.
+  std::vector<std::string> notes;
   double meanFixationS() const;  // NaN without fixations
 };
 
@@ -82,6 +91,10 @@ std::vector<PupilSeries> pupilSeries(const std::vector<PupilSample>& pupil, cons
 // Seconds per segment index (size segmentCount).
 std::vector<double> dwellPerSegment(const std::vector<GazeSample>& gaze, const GazeSegmentFunction& segmentAt,
                                     std::size_t segmentCount, const GazeAnalysisOptions& options = {});
+// The segment of each fixation by the rule above; `gaze` as given to detectFixations.
+void assignFixationSegments(std::vector<Fixation>& fixations, const std::vector<GazeSample>& gaze,
+                            const GazeSegmentFunction& segmentAt, const std::vector<std::string>& segmentNames,
+                            const GazeAnalysisOptions& options = {});
 // Everything above. `segmentAt` may be empty (no segmentation camera): fixations then have no
 // segment and dwellS is empty. Samples need not be sorted.
 GazeMetrics analyseGaze(std::vector<GazeSample> gaze, const std::vector<PupilSample>& pupil,
@@ -98,9 +111,19 @@ struct LabelImage {
 
 inline uint32_t packRgb(uint8_t r, uint8_t g, uint8_t b) { return (uint32_t(r) << 16) | (uint32_t(g) << 8) | b; }
 
-// Gaze -> segment through label images over time. norm_pos has its origin at the bottom left, so
-// pixel (col, row) = (floor(x * width), floor((1 - y) * height)), clamped to the image; points outside the image and
-// labels not in the lookup are "none" (-1).
+// The pixel a gaze point falls on in a width x height image stored top row first: norm_pos has
+// its origin at the bottom left, so (col, row) = (floor(x * width), floor((1 - y) * height)),
+// clamped to the image (x or y = 1 is the last column or row). False for points outside 0..1
+// (gaze beyond the image), NaN, or an empty image.
+bool gazePixel(double normX, double normY, int width, int height, int* col, int* row);
+
+// A segment function that answers from a table: segment[k] for gaze[k] (the same time and
+// position, exactly); any other point is none (-1). For data analysed after the fact (a
+// recording), where every sample's segment is known beforehand; keeps its own copy.
+GazeSegmentFunction sampleSegmentFunction(const std::vector<GazeSample>& gaze, const std::vector<int>& segment);
+
+// Gaze -> segment through label images over time, pixel by gazePixel(); points outside the image
+// and labels not in the lookup are "none" (-1).
 class LabelImageSegmentMap {
  public:
   // label -> segment index

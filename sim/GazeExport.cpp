@@ -36,6 +36,7 @@ Json gazeJson(const GazeMetrics& g) {
   }
   j["pupil_diameter_mean"] = mean;
   j["pupil_diameter_unit"] = unit;
+  j["notes"] = g.notes;
   return j;
 }
 

@@ -15,7 +15,8 @@ namespace fivrs::sim {
 // {"samples": n, "valid_samples": n, "fixation_count": n, "mean_fixation_s": s,
 //  "fixations": [{"start": s, "duration": s, "position": [x, y], "segment": "name" | null}],
 //  "blink_count": n, "blinks": [{"start": s, "duration": s}], "dwell_s": {"segment": s},
-//  "pupil_diameter_mean": {"0": v, "1": v}, "pupil_diameter_unit": {"0": "mm" | "px"}}
+//  "pupil_diameter_mean": {"0": v, "1": v}, "pupil_diameter_unit": {"0": "mm" | "px"},
+//  "notes": ["what limits the segment figures", ...]}
 nlohmann::ordered_json gazeJson(const GazeMetrics& g);
 
 // "metric,value" rows: gaze_samples, gaze_fixations, gaze_mean_fixation_s, gaze_blinks,

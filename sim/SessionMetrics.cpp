@@ -250,8 +250,10 @@ SessionMetrics computeSessionMetrics(const MetricsInput& in, const MetricsOption
   computeStrokes(p, m);
   computeRemoval(in, m);
   computeBurrTime(in, t0, t1, m);
-  if (!in.gaze.empty() || !in.pupil.empty())
+  if (!in.gaze.empty() || !in.pupil.empty()) {
     m.gaze = analyseGaze(in.gaze, in.pupil, in.gazeSegment, in.segmentNames, opt.gaze);
+    m.gaze->notes = in.gazeNotes;
+  }
   return m;
 }
 

@@ -57,6 +57,8 @@ struct MetricsInput {
   std::vector<GazeSample> gaze;
   std::vector<PupilSample> pupil;
   GazeSegmentFunction gazeSegment;
+  // Why segments may be missing or partial (GazeMetrics::notes), e.g. shared segment colours.
+  std::vector<std::string> gazeNotes;
 };
 
 struct MetricsOptions {

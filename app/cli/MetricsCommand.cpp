@@ -27,6 +27,9 @@ int runMetrics(const std::vector<std::string>& args) {
   const fivrs::recording::Recording recording = fivrs::recording::readRecording(rec);
   for (const std::string& w : recording.warnings) std::cerr << "warning: " << w << "\n";
   const fivrs::sim::SessionMetrics m = fivrs::sim::computeSessionMetrics(fivrs::recording::metricsInput(recording));
+  // Also in the JSON (gaze.notes); here for the text and CSV forms, which have no place for them.
+  if (m.gaze)
+    for (const std::string& n : m.gaze->notes) std::cerr << "note: gaze: " << n << "\n";
   if (json) {
     std::cout << m.toJson() << "\n";
   } else if (csv) {

@@ -17,7 +17,8 @@ add_library(fivrs_io_recording STATIC
   SessionNaming.cpp SessionNaming.h
   SessionRecorder.cpp SessionRecorder.h
   RecordingFileReader.cpp RecordingFileReader.h
-  SessionReader.cpp SessionReader.h)
+  SessionReader.cpp SessionReader.h
+  GazeSegmentation.cpp GazeSegmentation.h)
 target_compile_definitions(fivrs_io_recording PRIVATE FIVRS_VERSION="${PROJECT_VERSION}")
 # HDF5's headers are included by the public headers (H5Cpp.h in Hdf5Column.h...): PUBLIC.
 if(TARGET HDF5::HDF5)

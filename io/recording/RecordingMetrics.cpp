@@ -1,5 +1,7 @@
 #include "RecordingMetrics.h"
 
+#include "GazeSegmentation.h"
+
 namespace fivrs::recording {
 
 sim::MetricsInput metricsInput(const Recording& rec) {
@@ -28,9 +30,16 @@ sim::MetricsInput metricsInput(const Recording& rec) {
   }
   in.voxelVolumeMm3 = rec.meta.geometry.voxelVolumeMm3();
   for (const RecordedEvent& e : rec.events) in.warnings += e.kind == "warning_enter";
-  // No segmentation camera is recorded yet, so nothing says which segment gaze fell on.
   in.gaze = rec.gaze;
   in.pupil = rec.pupil;
+  if (!rec.gaze.empty()) {
+    // Every sample's segment now (the frames are read once, lazily, from the files), so the
+    // function the metrics get owns its data and outlives the files being open: the Metrics dock
+    // keeps the input and computes again later.
+    GazeSegments segments = segmentGaze(rec.files, rec.meta.segments, rec.gaze);
+    if (segments.frames > 0) in.gazeSegment = sim::sampleSegmentFunction(rec.gaze, segments.segment);
+    in.gazeNotes = std::move(segments.notes);
+  }
   return in;
 }
 

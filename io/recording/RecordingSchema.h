@@ -28,6 +28,9 @@ inline constexpr const char* kCameraPose = "camera_pose";  // reserved: empty un
 inline constexpr const char* kGazeDataGroup = "/gaze_data";
 inline constexpr const char* kGazeGroup = "/gaze_data/gaze";
 inline constexpr const char* kPupilGroupPrefix = "/gaze_data/pupil_";  // + eye id
+// Recording cameras (only in files of sessions that record them, VisionWriter.h): l_img, r_img,
+// segm (N,H,W,3) uint8, depth (N,H,W) float32, time (N).
+inline constexpr const char* kVisionGroup = "/vision_data/continuous_data";
 
 // Fixed-length string columns. SWMR writing cannot safely append variable-length data (the
 // global heap it lives in is outside SWMR's flush ordering), so event and burr strings are

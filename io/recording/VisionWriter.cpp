@@ -1,12 +1,13 @@
 #include "VisionWriter.h"
 
 #include "Hdf5Util.h"
+#include "RecordingSchema.h"
 
 namespace fivrs::recording {
 
 VisionWriter::VisionWriter(H5::H5File& file, int width, int height, int gzipLevel)
     : width_(width), height_(height), gzip_(gzipLevel) {
-  group_ = ensureGroup(file, "/vision_data/continuous_data");
+  group_ = ensureGroup(file, kVisionGroup);
   left_ = create(group_, "l_img", H5::PredType::NATIVE_UINT8, 3);
   right_ = create(group_, "r_img", H5::PredType::NATIVE_UINT8, 3);
   segm_ = create(group_, "segm", H5::PredType::NATIVE_UINT8, 3);

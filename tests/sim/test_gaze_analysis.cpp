@@ -213,6 +213,52 @@ class TestGazeAnalysis : public QObject {
     QCOMPARE(plain.fixations[0].segment, -1);
   }
 
+  void fixationSegmentIsTheMajorityOfItsSamples() {
+    // One 1-s fixation whose first 40 % of samples are said to look at segment 0, the rest at
+    // segment 1 (a table, as a recording's segmentation frames give it).
+    const std::vector<GazeSample> g = script({still(0.0, 1.0, 0.5, 0.5)});
+    std::vector<int> segment(g.size());
+    for (std::size_t k = 0; k < g.size(); ++k) segment[k] = k < g.size() * 4 / 10 ? 0 : 1;
+    const GazeSegmentFunction table = sampleSegmentFunction(g, segment);
+    QCOMPARE(table(g[0].time, g[0].normX, g[0].normY), 0);
+    QCOMPARE(table(g.back().time, g.back().normX, g.back().normY), 1);
+    QCOMPARE(table(g[0].time, g[0].normX + 0.01, g[0].normY), -1);  // not a sample: none
+    QCOMPARE(table(0.5 * (g[0].time + g[1].time), g[0].normX, g[0].normY), -1);
+    // Two segments of one name: one dwell entry, summed.
+    const GazeMetrics m = analyseGaze(g, {}, table, {"Bone", "Bone"});
+    QCOMPARE(m.fixations.size(), std::size_t(1));
+    QCOMPARE(m.fixations[0].segment, 1);
+    QCOMPARE(m.dwellS.size(), std::size_t(1));
+    QCOMPARE(m.dwellS[0].first, std::string("Bone"));
+    VERIFY_NEAR(m.dwellS[0].second, 1.0, 1.5 * kDt);
+    // Mostly on nothing: the fixation has no segment although some samples had one.
+    for (std::size_t k = 0; k < g.size(); ++k) segment[k] = k < g.size() / 3 ? 0 : -1;
+    const GazeMetrics none = analyseGaze(g, {}, sampleSegmentFunction(g, segment), {"Bone", "Nerve"});
+    QCOMPARE(none.fixations[0].segment, -1);
+    QCOMPARE(none.fixations[0].segmentName, std::string());
+    // A tie goes to the segment the fixation reached first.
+    std::vector<GazeSample> even(g.begin(), g.begin() + std::ptrdiff_t(g.size() / 2 * 2));
+    for (std::size_t k = 0; k < even.size(); ++k) segment[k] = k % 2 ? 0 : 1;
+    segment.resize(even.size());
+    QCOMPARE(analyseGaze(even, {}, sampleSegmentFunction(even, segment), {"Bone", "Nerve"}).fixations[0].segment, 1);
+  }
+
+  void gazePixelIsBottomUp() {
+    int col = -1, row = -1;
+    QVERIFY(gazePixel(0.0, 1.0, 640, 480, &col, &row));
+    QCOMPARE(col, 0);
+    QCOMPARE(row, 0);  // y = 1 is the top row
+    QVERIFY(gazePixel(1.0, 0.0, 640, 480, &col, &row));
+    QCOMPARE(col, 639);
+    QCOMPARE(row, 479);
+    QVERIFY(gazePixel(0.25, 0.75, 640, 480, &col, &row));
+    QCOMPARE(col, 160);
+    QCOMPARE(row, 120);
+    QVERIFY(!gazePixel(1.01, 0.5, 640, 480, &col, &row));
+    QVERIFY(!gazePixel(0.5, NAN, 640, 480, &col, &row));
+    QVERIFY(!gazePixel(0.5, 0.5, 0, 480, &col, &row));
+  }
+
   void metricsJsonHasTheGazeObject() {
     MetricsInput in;
     in.segmentNames = {"Bone", "Facial nerve"};

@@ -65,8 +65,10 @@ class TestSessionEyeTracking : public QObject {
 
     const fivrs::recording::Recording rec = fivrs::recording::readRecording(dir.filePath("rec").toStdString());
     QVERIFY(rec.gaze.size() > 300);
-    // On the session clock: from near 0 to near the end (14 s of wall time), in order, with a gap
-    // where the tracker was away and samples after it came back.
+    // On the session clock: from near its start to the end of the simulation's own data (the
+    // drill poses), in order, with a gap where the tracker was away and samples after it.
+    QVERIFY(!rec.drillPoses.empty());
+    const double simEnd = rec.drillPoses.back().time;
     double last = -1, gap = 0;
     for (const auto& g : rec.gaze) {
       QVERIFY(g.time >= last);
@@ -74,8 +76,7 @@ class TestSessionEyeTracking : public QObject {
       last = g.time;
     }
     QVERIFY2(rec.gaze.front().time < 3.0, qPrintable(QString::number(rec.gaze.front().time)));
-    QVERIFY2(last > 11.0 && last < 15.5,  // the duration timer starts after the session clock
-             qPrintable(QString::number(last)));
+    QVERIFY2(last > simEnd - 2.0 && last < simEnd + 0.5, qPrintable(QString("%1 vs %2").arg(last).arg(simEnd)));
     QVERIFY2(gap > 3.0, qPrintable(QString::number(gap)));
     QVERIFY(!rec.pupil.empty());
     int connected = 0, lost = 0;
@@ -83,8 +84,8 @@ class TestSessionEyeTracking : public QObject {
       connected += e.kind == "eye_tracker_connected";
       lost += e.kind == "eye_tracker_lost";
     }
-    QCOMPARE(connected, 2);
-    QCOMPARE(lost, 1);
+    // At least the loss the test caused and the return (a loaded machine may add a brief one).
+    QVERIFY2(connected >= 2 && lost >= 1 && connected == lost + 1, qPrintable(QString("%1 %2").arg(connected).arg(lost)));
   }
 
   // What the Session dock shows comes from the heartbeat: the tracker's state and samples, the

@@ -28,3 +28,15 @@ fivrs_add_test(test_gaze_recording
 add_test(NAME test_gaze_recording_h5py
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_recording.py
           --gaze-writer $<TARGET_FILE:test_gaze_recording> --cli $<TARGET_FILE:fivrs-cli>)
+
+# Gaze on segments through the recorded segmentation camera (/vision_data): frames in the file of
+# their time, wrong sizes dropped, fixation segments and dwell across rotations, a killed recorder.
+fivrs_add_test(test_gaze_segments
+  SOURCES test_gaze_segments.cpp SyntheticSession.h SyntheticSession.cpp
+  LIBS fivrs_io_recording fivrs_io_replay)
+target_compile_definitions(test_gaze_segments PRIVATE FIVRS_RECORDING_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+set_tests_properties(test_gaze_segments PROPERTIES TIMEOUT 120)
+# ... /vision_data as h5py sees it, and `fivrs-cli metrics --json` with segments and dwell.
+add_test(NAME test_gaze_segments_h5py
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_recording.py
+          --vision-writer $<TARGET_FILE:test_gaze_segments> --cli $<TARGET_FILE:fivrs-cli>)

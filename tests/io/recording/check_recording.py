@@ -11,6 +11,12 @@
                                              1-s batches): /gaze_data in every file, each sample
                                              in the file of its time; FIVRS_CLI metrics DIR --json
                                              has the gaze object
+  check_recording.py --vision-writer TEST_BINARY [--cli FIVRS_CLI]
+                                             runs TEST_BINARY --write-sample DIR (4.5 s, 1-s
+                                             batches, 64x48 cameras until 4 s): /vision_data in
+                                             every file with INTERFACES.md's shapes, each frame in
+                                             the file of its time; FIVRS_CLI metrics DIR --json
+                                             names fixation segments and has dwell_s per segment
 Prints what is wrong and exits 1, or exits 0.
 """
 import argparse, glob, os, subprocess, sys, tempfile
@@ -55,6 +61,10 @@ for eye in (0, 1):
     for n, spec in (("time_stamp", ("f8", ())), ("diameter", ("f8", ())), ("confidence", ("f8", ())),
                     ("diameter_is_mm", ("u1", ()))):
         GAZE[f"gaze_data/pupil_{eye}/{n}"] = spec
+# /vision_data, when the session recorded its cameras: name -> (dtype, rank); H and W are the
+# cameras' (one per file), RGB images end in 3.
+VISION = "vision_data/continuous_data/"
+VISION_SPEC = {"l_img": ("u1", 4), "r_img": ("u1", 4), "segm": ("u1", 4), "depth": ("f4", 3), "time": ("f8", 1)}
 GAZE_GROUPS = {}
 for name in GAZE:
     GAZE_GROUPS.setdefault(name.rsplit("/", 1)[0], []).append(name)
@@ -103,6 +113,7 @@ def check_file(path, expect_index=None):
             if d.shape[1:] != tail: fail(f"{base}: {name} shape {d.shape}, expected (N,{tail})")
             if d.maxshape[0] is not None: fail(f"{base}: {name} is not extendable")
             if d.chunks is None: fail(f"{base}: {name} is not chunked")
+        if "vision_data" in h: check_vision(h, base)
         for group, names in groups.items():
             lengths = {h[n].shape[0] for n in names if n in h}
             if len(lengths) > 1: fail(f"{base}: {group} datasets differ in length {sorted(lengths)}")
@@ -110,6 +121,24 @@ def check_file(path, expect_index=None):
         out["_session"] = as_str(m.get("session_id", ""))
         out["_segments"] = [as_str(n) for n in seg["name"]] if len(seg) else []
         return out
+
+
+def check_vision(h, base):
+    sizes = set()
+    for name, (dtype, rank) in VISION_SPEC.items():
+        if VISION + name not in h: fail(f"{base}: missing {VISION + name}"); continue
+        d = h[VISION + name]
+        if d.dtype.kind + str(d.dtype.itemsize) != dtype: fail(f"{base}: {name} dtype {d.dtype}, expected {dtype}")
+        if len(d.shape) != rank: fail(f"{base}: {name} shape {d.shape}, expected rank {rank}"); continue
+        if rank == 4 and d.shape[3] != 3: fail(f"{base}: {name} shape {d.shape}, expected (N,H,W,3)")
+        if rank >= 3: sizes.add(d.shape[1:3])
+        if d.maxshape[0] is not None or d.chunks is None: fail(f"{base}: {name} is not extendable and chunked")
+    if len(sizes) > 1: fail(f"{base}: vision images differ in size {sorted(sizes)}")
+    n = h[VISION + "time"].shape[0] if VISION + "time" in h else 0
+    for name in ("l_img", "r_img", "segm", "depth"):
+        # A camera that is off keeps its dataset empty; a kill can cut the last frame's time.
+        rows = h[VISION + name].shape[0] if VISION + name in h else 0
+        if rows not in (0, n, n + 1): fail(f"{base}: {name} has {rows} rows for {n} frame times")
 
 
 def monotonic(t):
@@ -205,14 +234,57 @@ def check_gaze(binary, cli):
         return msg
 
 
+def check_vision_writer(binary, cli):
+    import json
+    with tempfile.TemporaryDirectory() as tmp:
+        p = subprocess.run([binary, "--write-sample", tmp], capture_output=True, text=True, timeout=120)
+        if p.returncode: print(f"--write-sample failed ({p.returncode}): {p.stderr[-300:]}"); sys.exit(1)
+        files = sorted(glob.glob(tmp + "/*.h5"))
+        if len(files) != 5: print(f"expected 5 files, found {[os.path.basename(f) for f in files]}"); sys.exit(1)
+        frames = 0
+        for i, f in enumerate(files):
+            check_file(f, i)
+            with open_any(f) as h:
+                if "vision_data" not in h: fail(f"file {i}: no /vision_data"); continue
+                t = h[VISION + "time"][:]
+                frames += len(t)
+                if len(t) != (10 if i < 4 else 0): fail(f"file {i}: {len(t)} frames, expected {10 if i < 4 else 0}")
+                if len(t) and not (i <= t[0] and t[-1] < i + 1): fail(f"file {i}: frames from {t[0]} to {t[-1]}")
+                for name in ("l_img", "r_img", "segm"):
+                    if h[VISION + name].shape != (len(t), 48, 64, 3): fail(f"file {i}: {name} shape {h[VISION + name].shape}")
+                if h[VISION + "depth"].shape != (len(t), 48, 64): fail(f"file {i}: depth shape {h[VISION + 'depth'].shape}")
+                if len(t):
+                    seg = h[VISION + "segm"][0]
+                    colours = {tuple(c) for c in seg.reshape(-1, 3)}
+                    if colours != {(0, 0, 0), (230, 217, 179), (255, 255, 0)}: fail(f"file {i}: segm colours {sorted(colours)}")
+                    if tuple(seg[-1, 0]) != (0, 0, 0) or tuple(seg[0, 0]) == (0, 0, 0):
+                        fail(f"file {i}: segm row 0 should be the top of the view (segments), the last row black")
+        msg = f"{len(files)} files, {frames} frames"
+        if cli:
+            p = subprocess.run([cli, "metrics", tmp, "--json"], capture_output=True, text=True, timeout=120)
+            if p.returncode: fail(f"fivrs-cli metrics failed ({p.returncode}): {p.stderr[-300:]}"); return msg
+            g = json.loads(p.stdout).get("gaze", {})
+            segments = [f.get("segment") for f in g.get("fixations", [])]
+            expected = ["Bone", "Facial nerve", "Bone", "Facial nerve", "Facial nerve", "Bone", None, None]
+            if segments != expected: fail(f"fixation segments {segments}, expected {expected}")
+            dwell = g.get("dwell_s", {})
+            if set(dwell) != {"Bone", "Facial nerve"} or abs(dwell["Bone"] - 2.05) > 1 / 120 or abs(dwell["Facial nerve"] - 1.65) > 1 / 120:
+                fail(f"dwell_s {dwell}, expected Bone 2.05, Facial nerve 1.65")
+            if not isinstance(g.get("notes"), list): fail(f"gaze notes {g.get('notes')!r}")
+            msg += f", metrics: {segments.count(None)} of {len(segments)} fixations on no segment, dwell {dwell}"
+        return msg
+
+
 ap = argparse.ArgumentParser()
 ap.add_argument("--writer")
 ap.add_argument("--killed")
 ap.add_argument("--min-seconds", type=float, default=0.0)
 ap.add_argument("--gaze-writer")
+ap.add_argument("--vision-writer")
 ap.add_argument("--cli")
 a = ap.parse_args()
 if a.gaze_writer: msg = check_gaze(a.gaze_writer, a.cli)
+elif a.vision_writer: msg = check_vision_writer(a.vision_writer, a.cli)
 else: msg = check_writer(a.writer) if a.writer else check_killed(a.killed, a.min_seconds)
 if bad: print("; ".join(bad)[:3000]); sys.exit(1)
 print("ok: " + msg)

@@ -242,6 +242,8 @@ class TestGazeRecording : public QObject {
     QCOMPARE(g["blinks"].toArray().size(), 1);
     QVERIFY(std::abs(g["blinks"].toArray()[0].toObject()["start"].toDouble() - 1.2) < 0.01);
     QVERIFY(g["dwell_s"].toObject().isEmpty());
+    // No cameras recorded (no /vision_data): the metrics say why there are no segments.
+    QVERIFY(g["notes"].toArray().first().toString().contains("no segmentation camera frames"));
     QVERIFY(std::abs(g["pupil_diameter_mean"].toObject()["0"].toDouble() - 3.5045) < 1e-3);
     QCOMPARE(g["pupil_diameter_mean"].toObject()["1"].toDouble(), 45.0);
   }
