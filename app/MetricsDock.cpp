@@ -101,6 +101,18 @@ std::vector<SummaryRow> summaryRows(const std::vector<MetricsSession>& sessions)
     rows.push_back({QObject::tr("Fixations"), gaze([](const sim::GazeMetrics& g) { return QString::number(g.fixations.size()); })});
     rows.push_back({QObject::tr("Mean fixation (s)"), gaze([](const sim::GazeMetrics& g) { return fixed(g.meanFixationS(), 2); })});
     rows.push_back({QObject::tr("Blinks"), gaze([](const sim::GazeMetrics& g) { return QString::number(g.blinks.size()); })});
+    // Dwell per segment looked at (known when the segmentation camera was recorded).
+    QStringList looked;
+    for (const auto& s : sessions)
+      if (s.metrics.gaze)
+        for (const auto& d : s.metrics.gaze->dwellS)
+          if (!looked.contains(QString::fromStdString(d.first))) looked.append(QString::fromStdString(d.first));
+    for (const QString& name : looked)
+      rows.push_back({QObject::tr("Dwell: %1 (s)").arg(name), gaze([name](const sim::GazeMetrics& g) {
+                        for (const auto& d : g.dwellS)
+                          if (QString::fromStdString(d.first) == name) return fixed(d.second, 2);
+                        return fixed(0, 2);
+                      })});
   }
   return rows;
 }

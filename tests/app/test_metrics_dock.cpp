@@ -152,8 +152,8 @@ class TestMetricsDock : public QObject {
     QCOMPARE(dock.strokeTable()->rowCount(), 0);
   }
 
-  // Eye tracking: fixation count, mean fixation and blinks as summary rows, only once a session
-  // has gaze, "–" for the sessions without.
+  // Eye tracking: fixation count, mean fixation, blinks and dwell per segment as summary rows,
+  // only once a session has gaze, "–" for the sessions without.
   void gazeSummaryWhenASessionHasGaze() {
     MetricsDock dock;
     const MetricsInput plain = synthetic(2, 20.0, 50);
@@ -175,6 +175,8 @@ class TestMetricsDock : public QObject {
       g.confidence = (n >= 50 && n < 65) ? 0.0 : 0.9;
       withGaze.gaze.push_back(g);
     }
+    // The segmentation camera saw bone on the left, the facial nerve on the right.
+    withGaze.gazeSegment = [](double, double x, double) { return x < 0.5 ? 0 : 1; };
     const sim::SessionMetrics m = sim::computeSessionMetrics(withGaze);
     QVERIFY(m.gaze && m.gaze->fixations.size() == 2);
     dock.addSession("with tracker", m, withGaze);
@@ -184,6 +186,12 @@ class TestMetricsDock : public QObject {
     QCOMPARE(dock.summaryTable()->item(fixations, 1)->text(), QString("2"));
     QCOMPARE(dock.summaryTable()->item(mean, 1)->text(), QString("0.49"));
     QCOMPARE(dock.summaryTable()->item(blinks, 1)->text(), QString("1"));
+    const int bone = rowOf("Dwell: Bone (s)"), nerve = rowOf("Dwell: Facial nerve (s)");
+    QVERIFY(bone >= 0 && nerve >= 0);
+    QCOMPARE(dock.summaryTable()->item(bone, 0)->text(), QString("–"));
+    // Dwell counts each valid sample until the next valid one (at most 0.1 s): the blink adds 0.1 s.
+    QCOMPARE(dock.summaryTable()->item(bone, 1)->text(), QString("0.59"));
+    QCOMPARE(dock.summaryTable()->item(nerve, 1)->text(), QString("0.49"));  // the last sample has no next
   }
 };
 
