@@ -111,6 +111,10 @@ void DrillSession::recordCameraFrame(CameraFrame frame) {
   if (recorder_ && cameraWidth_ > 0) recorder_->cameraInput().push(std::move(frame));
 }
 
+void DrillSession::recordCameraPose(double time, const sim::Pose& pose) {
+  if (recorder_) recorder_->cameraInput().pushPose(time, pose);
+}
+
 sim::GazeQueue* DrillSession::gazeInput() const {
   return recorder_ && recordGaze_ ? &recorder_->gazeInput() : nullptr;
 }

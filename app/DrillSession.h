@@ -65,6 +65,8 @@ class DrillSession : public QObject {
   void setRecordCameras(int width, int height) { cameraWidth_ = width, cameraHeight_ = height; }
   // Hands a camera frame to the recording (dropped, and counted by it, when not recording).
   void recordCameraFrame(CameraFrame frame);
+  // The view (head) camera's pose at a displayed frame, session clock: the recording's camera_pose.
+  void recordCameraPose(double time, const sim::Pose& pose);
   // Where eye-tracker samples go to be recorded; null when not recording or without gaze.
   sim::GazeQueue* gazeInput() const;
   // Seconds since this session's simulation started: its clock (the recording's), readable

@@ -231,6 +231,7 @@ void SessionDock::onStateChanged() {
   state_->setText(SessionSupervisor::stateText(supervisor_->state()));
   const bool bad = supervisor_->state() == SessionSupervisor::State::Crashed ||
                    supervisor_->state() == SessionSupervisor::State::Hung ||
+                   supervisor_->state() == SessionSupervisor::State::Killed ||
                    supervisor_->state() == SessionSupervisor::State::FailedToStart;
   state_->setStyleSheet(bad ? "font-weight: bold; color: #c62828" : "font-weight: bold");
   start_->setEnabled(!running);

@@ -52,7 +52,8 @@ QString SessionSupervisor::stateText(State s) {
     case State::Stopping: return tr("Stopping...");
     case State::Ended: return tr("Ended");
     case State::Crashed: return tr("Crashed");
-    case State::Hung: return tr("Not responding (killed)");
+    case State::Hung: return tr("Not responding");
+    case State::Killed: return tr("Killed (it stopped responding)");
     case State::FailedToStart: return tr("Failed to start");
   }
   return {};
@@ -83,6 +84,7 @@ bool SessionSupervisor::start(session::SessionOptions options, QString* error) {
   options_ = options;
   status_ = {};
   heard_ = false;
+  killed_ = false;
   if (channel_) channel_->deleteLater();
   channel_ = nullptr;
   if (process_) process_->deleteLater();
@@ -110,6 +112,11 @@ bool SessionSupervisor::start(session::SessionOptions options, QString* error) {
 
 void SessionSupervisor::stop(int graceMs) {
   if (!running()) return;
+  if (state_ == State::Hung) {
+    log(tr("Stopping a session that does not respond: killing it."));
+    killHung();
+    return;
+  }
   setState(State::Stopping);
   if (channel_ && channel_->connected()) channel_->send(session::commandMessage(nextCommand_++, session::command::kStop));
   else if (process_) process_->terminate();  // SIGTERM: the session ends the normal way
@@ -161,6 +168,10 @@ void SessionSupervisor::onMessage(const QJsonObject& m) {
   } else if (type == "heartbeat") {
     heard_ = true;
     if (state_ == State::Starting) setState(State::Running);
+    if (state_ == State::Hung) {
+      log(tr("The session responds again."));
+      setState(State::Running);
+    }
     status_.frameHz = m.value("frame_hz").toDouble();
     status_.frames = m.value("frames").toInt();
     status_.hapticHz = m.value("haptic_hz").toDouble();
@@ -197,12 +208,30 @@ void SessionSupervisor::watchdog() {
   if (state_ == State::Stopping) return;
   const bool startingUp = !heard_ && state_ == State::Starting;
   const qint64 silent = sinceMessage_.elapsed();
-  if (startingUp ? sinceStart_.elapsed() < startupTimeoutMs_ : silent < session::kHungAfterMs) return;
+  if (startingUp) {
+    if (sinceStart_.elapsed() < startupTimeoutMs_) return;
+    log(tr("The session sent nothing for %1 s after starting: killing it.").arg(startupTimeoutMs_ / 1000));
+    killHung();
+    return;
+  }
+  if (silent < session::kHungAfterMs) return;
+  // Said at once (the HMD image is frozen: the trainee must know), killed only if it stays so: a
+  // frame that took long on a slow GPU recovers by itself, a deadlock does not.
+  if (state_ != State::Hung) {
+    log(tr("The session has not answered for %1 s: not responding (killed if it stays so for %2 s; Stop kills it now).")
+            .arg(silent / 1000.0, 0, 'f', 1).arg(killHungAfterMs_ / 1000.0, 0, 'f', 0));
+    setState(State::Hung);
+  }
+  if (silent >= killHungAfterMs_) {
+    log(tr("Still not responding after %1 s: killing the session.").arg(silent / 1000.0, 0, 'f', 1));
+    killHung();
+  }
+}
+
+void SessionSupervisor::killHung() {
   watchdog_.stop();
   killTimer_.stop();
-  log(startingUp ? tr("The session sent nothing for %1 s after starting: killing it.").arg(startupTimeoutMs_ / 1000)
-                 : tr("The session has not answered for %1 s: it is hung; killing it.").arg(silent / 1000.0, 0, 'f', 1));
-  setState(State::Hung);
+  killed_ = true;
   // A hung event loop cannot end itself: SIGKILL. The recorder flushed every half second.
   process_->kill();
 }
@@ -214,8 +243,8 @@ void SessionSupervisor::onFinished(int exitCode, QProcess::ExitStatus exitStatus
     channel_->deleteLater();
     channel_ = nullptr;
   }
-  if (state_ == State::Hung) {
-    // stays Hung: the dock says so
+  if (killed_) {
+    setState(State::Killed);
   } else if (exitStatus == QProcess::CrashExit && state_ != State::Stopping) {
     log(tr("The session crashed (%1).").arg(process_->errorString()));
     setState(State::Crashed);

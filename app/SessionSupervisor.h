@@ -1,8 +1,8 @@
 #pragma once
 // The workstation's side of an immersive session: launches fivrs-session, listens for it on a
 // private local socket, sends commands (recording, reset, burr, stop) and watches its heartbeat.
-// A crash is seen when the process ends; a hang when it is silent for kHungAfterMs (the session
-// is then killed). Either way the recording files are checked: SWMR writing keeps them readable
+// A crash is seen when the process ends; a hang when it is silent for kHungAfterMs (Hung, said at
+// once; the session is killed when it stays silent, or at Stop). Either way the recording files are checked: SWMR writing keeps them readable
 // up to the last flush. A model without widgets: the Session dock is a view on it, tests drive
 // it directly.
 #include <QElapsedTimer>
@@ -24,7 +24,7 @@ namespace session { class ControlChannel; }
 class SessionSupervisor : public QObject {
   Q_OBJECT
  public:
-  enum class State { Idle, Starting, Running, Stopping, Ended, Crashed, Hung, FailedToStart };
+  enum class State { Idle, Starting, Running, Stopping, Ended, Crashed, Hung, Killed, FailedToStart };
   Q_ENUM(State)
 
   // The newest heartbeat.
@@ -52,6 +52,8 @@ class SessionSupervisor : public QObject {
   QString executable() const { return executable_; }
   // How long a started session may take to load its anatomy and send its first heartbeat.
   void setStartupTimeoutMs(int ms) { startupTimeoutMs_ = ms; }
+  // How long a session that stopped responding may stay silent before it is killed.
+  void setKillHungAfterMs(int ms) { killHungAfterMs_ = ms; }
 
   // Launches a session (options.controlSocket is set here). False with *error when one is
   // running or the socket cannot be opened; a process that fails to start reports FailedToStart.
@@ -63,7 +65,9 @@ class SessionSupervisor : public QObject {
   int sendCommand(const QString& command, const QJsonObject& arguments = {});
 
   State state() const { return state_; }
-  bool running() const { return state_ == State::Starting || state_ == State::Running || state_ == State::Stopping; }
+  bool running() const {
+    return state_ == State::Starting || state_ == State::Running || state_ == State::Stopping || state_ == State::Hung;
+  }
   const Status& status() const { return status_; }
   const session::SessionOptions& options() const { return options_; }
   // Recording files of the last session, and whether each opened after it ended.
@@ -85,11 +89,14 @@ class SessionSupervisor : public QObject {
   void onMessage(const QJsonObject& message);
   void onFinished(int exitCode, QProcess::ExitStatus status);
   void watchdog();
+  void killHung();
   void checkRecording();
   void log(const QString& line);
 
   QString executable_;
   int startupTimeoutMs_ = 60000;
+  int killHungAfterMs_ = 10000;
+  bool killed_ = false;
   session::SessionOptions options_;
   QProcess* process_ = nullptr;
   QLocalServer* server_ = nullptr;

@@ -8,6 +8,7 @@
 #include <QWidget>
 #include <iostream>
 
+#include <vtkCamera.h>
 #include <vtkRenderer.h>
 
 #include "../CameraFrame.h"
@@ -195,6 +196,14 @@ void ImmersiveSession::pollEyeTracker() {
 void ImmersiveSession::onFrame() {
   ++frames_;
   pollEyeTracker();
+  // What the trainee saw from where: the head camera, every presented frame.
+  if (drill_ && drill_->recording()) {
+    vtkCamera* c = output_->view()->renderer()->GetActiveCamera();
+    sim::Pose pose;
+    pose.position = {c->GetPosition()[0], c->GetPosition()[1], c->GetPosition()[2]};
+    pose.rotation = cameraFrame(c);
+    drill_->recordCameraPose(drill_->sessionClock()(), pose);
+  }
   if (frameClock_.elapsed() >= 500) {
     frameHz_ = (frames_ - framesAtLastRate_) * 1000.0 / double(frameClock_.restart());
     framesAtLastRate_ = frames_;

@@ -48,6 +48,7 @@ struct Recording {
   std::vector<sim::VoxelRemoval> removals;
   std::vector<sim::VoxelRestoration> restorations;
   std::vector<PoseSample> drillPoses, burrPoses;
+  std::vector<PoseSample> cameraPoses;  // the session's view camera (empty for headless runs)
   std::vector<WrenchSample> wrenches;
   std::vector<RecordedEvent> events;
   // Every file starts with the burr then mounted, so two equal rows in a row (at a file start)

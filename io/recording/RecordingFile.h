@@ -67,6 +67,7 @@ class RecordingFile {
   // Writes the frame now (a frame is megabytes: not buffered) and renews the disk reserve, which
   // is larger than a frame. False when the file has no /vision_data or the frame's size differs.
   bool add(const CameraFrame& frame);
+  void addCameraPose(double time, const sim::Pose& pose) { cameraPoses_->add(time, pose); }
 
   // Writes what is buffered, flushes, renews the reserve. Throws RecordingSpaceError when the
   // reserve cannot be renewed (the data is flushed; close() next), std::runtime_error otherwise.

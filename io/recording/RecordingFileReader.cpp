@@ -261,6 +261,7 @@ void readFileRows(const H5::H5File& f, const std::string& path, const RecordingM
     readEvents(f, path, out);
     readPoses(f, path, kDrillPose, out.drillPoses, out);
     readPoses(f, path, kBurrPose, out.burrPoses, out);
+    readPoses(f, path, kCameraPose, out.cameraPoses, out);
     readGaze(f, path, out);
   } catch (const H5::Exception& e) {
     throw std::runtime_error(path + ": cannot read (" + hdf5ErrorText(e) + ")");

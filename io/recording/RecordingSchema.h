@@ -23,7 +23,7 @@ inline constexpr const char* kPosesGroup = "/physics_data/continuous_data/high_f
 // Objects under kPosesGroup, each `<object>_pose` with time_stamp and pose (P,7).
 inline constexpr const char* kDrillPose = "drill_pose";    // DrillState.goal (the device)
 inline constexpr const char* kBurrPose = "burr_pose";      // DrillState.burr (the proxy)
-inline constexpr const char* kCameraPose = "camera_pose";  // reserved: empty until cameras are recorded
+inline constexpr const char* kCameraPose = "camera_pose";  // the session's view (head) camera, per frame
 // Eye tracking (only in files of sessions with an eye tracker, GazeWriter.h).
 inline constexpr const char* kGazeDataGroup = "/gaze_data";
 inline constexpr const char* kGazeGroup = "/gaze_data/gaze";

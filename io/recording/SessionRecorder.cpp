@@ -150,6 +150,7 @@ std::size_t SessionRecorder::drain() {
   got += events_.drainFrom(channel_.events());
   got += drainGaze();
   got += cameraInput_.takeInto(frames_);
+  got += cameraInput_.takePosesInto(cameraPoses_);
   if (sim::SpscRing<sim::OccupancyChange>* ring = channel_.occupancy()) {
     discard_.resize(4096);
     while (ring->popMany(discard_.data(), discard_.size()) > 0) {
@@ -177,6 +178,7 @@ void SessionRecorder::route(bool final) {
     if (!gaze_.empty() && gaze_.items[gaze_.next].time < t) t = gaze_.items[gaze_.next].time, which = 4;
     if (!pupil_.empty() && pupil_.items[pupil_.next].time < t) t = pupil_.items[pupil_.next].time, which = 5;
     if (!frames_.empty() && frames_.front().time < t) t = frames_.front().time, which = 6;
+    if (!cameraPoses_.empty() && cameraPoses_.front().time < t) t = cameraPoses_.front().time, which = 7;
     if (which < 0 || t > limit) break;
     if (t >= fileEnd_) rotate(t);
     switch (which) {
@@ -188,6 +190,10 @@ void SessionRecorder::route(bool final) {
       case 6:
         deliver(frames_.front());
         frames_.pop_front();
+        break;
+      case 7:
+        deliver(cameraPoses_.front());
+        cameraPoses_.pop_front();
         break;
       default: deliver(events_.items[events_.next++]); break;
     }
@@ -261,6 +267,11 @@ void SessionRecorder::deliver(const sim::GazeSample& s) {
 void SessionRecorder::deliver(const CameraFrame& f) {
   if (!file_ || !file_->add(f)) return void(++stats_.dropped);
   ++stats_.cameraFrames;
+}
+
+void SessionRecorder::deliver(const CameraQueue::TimedPose& p) {
+  if (!file_) return void(++stats_.dropped);
+  file_->addCameraPose(p.time, p.pose);
 }
 
 void SessionRecorder::deliver(const sim::PupilSample& s) {

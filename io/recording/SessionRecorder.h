@@ -127,6 +127,7 @@ class SessionRecorder {
   void deliver(const sim::GazeSample& s);
   void deliver(const sim::PupilSample& s);
   void deliver(const CameraFrame& f);
+  void deliver(const CameraQueue::TimedPose& p);
   std::size_t drainGaze();
   double routeLimit(bool final) const;
   void noteBurr(double time, const sim::Burr& burr);
@@ -161,6 +162,7 @@ class SessionRecorder {
   sim::GazeQueue gazeInput_;
   CameraQueue cameraInput_;
   std::deque<CameraFrame> frames_;  // taken from cameraInput_, in time order
+  std::deque<CameraQueue::TimedPose> cameraPoses_;
   sim::GazeBatch gazeTaken_;
   Backlog<sim::GazeSample> gaze_;
   Backlog<sim::PupilSample> pupil_;

@@ -30,3 +30,8 @@ add_dependencies(test_session_eyetracking fivrs-session)
 fivrs_add_test(test_session_outputs SOURCES session/test_session_outputs.cpp LIBS fivrs_app GUI)
 target_compile_definitions(test_session_outputs PRIVATE FIVRS_SESSION_BIN="$<TARGET_FILE:fivrs-session>")
 add_dependencies(test_session_outputs fivrs-session)
+# The tests that launch fivrs-session processes render full frames on the software renderer:
+# run alone, so their timing checks (heartbeat silence, detection within 2 s) measure the session
+# and not a machine saturated by other render tests.
+set_tests_properties(test_session_supervisor test_session_dock test_session_eyetracking test_session_outputs
+                     PROPERTIES RUN_SERIAL TRUE)

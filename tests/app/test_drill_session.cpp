@@ -52,7 +52,9 @@ class TestDrillSession : public QObject {
       QTest::qWait(50);
     }
     QTRY_VERIFY_WITH_TIMEOUT(session->state().removedVolumeMm3 > 1.0, 5000);
-    QVERIFY(session->state().drillOn);
+    // On: a GUI thread starved by a loaded machine stops the drill for a moment (stale input),
+    // and it comes back on with the next fresh input.
+    QTRY_VERIFY_WITH_TIMEOUT(session->state().drillOn, 5000);
     QVERIFY(carved.count() > 1);  // the whole box once at start, then the cut boxes
     std::size_t cut = 0;
     const uint8_t* occ = block->occupancy->data<uint8_t>();

@@ -80,7 +80,8 @@ class TestSessionDock : public QObject {
     QVERIFY(diamond2 >= 0);
     dock.burr()->setCurrentIndex(diamond2);
     emit dock.burr()->activated(diamond2);
-    QTRY_VERIFY_WITH_TIMEOUT(dock.statusLabel()->text().contains("2 mm diamond"), 10000);
+    QTRY_VERIFY2_WITH_TIMEOUT(dock.statusLabel()->text().contains("2 mm diamond"),
+                              qPrintable(dock.statusLabel()->text() + "\n" + dock.log()->toPlainText()), 10000);
     dock.stopButton()->click();
     QTRY_COMPARE_WITH_TIMEOUT(dock.stateLabel()->text(), SessionSupervisor::stateText(SessionSupervisor::State::Ended), 20000);
     QVERIFY(dock.startButton()->isEnabled());

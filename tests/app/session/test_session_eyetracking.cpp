@@ -46,7 +46,17 @@ class TestSessionEyeTracking : public QObject {
     session.start(FIVRS_SESSION_BIN, {"--anatomy", "demo:temporal-bone", "--duration", "14", "--record", dir.filePath("rec"),
                                       "--participant", "p09", "--eye-tracker", QString("pupil://127.0.0.1:%1").arg(port)});
     QVERIFY(session.waitForStarted(5000));
-    QTest::qWait(5000);
+    // The tracker goes away only once the session has it: a session starts in a few seconds
+    // here, in 10 to 20 s in the ASan build on two cores (it would miss the whole loss).
+    QByteArray log;
+    QElapsedTimer starting;
+    starting.start();
+    while (!log.contains("Eye tracker connected") && session.state() == QProcess::Running && starting.elapsed() < 90000) {
+      session.waitForReadyRead(200);
+      log += session.readAll();
+    }
+    QVERIFY2(log.contains("Eye tracker connected"), log.constData());
+    QTest::qWait(2000);
     // The tracker goes away for four seconds (the client declares it lost after about two) and
     // comes back on the same port.
     standIn.kill();
@@ -56,7 +66,7 @@ class TestSessionEyeTracking : public QObject {
     QProcess again;
     QVERIFY(startStandIn(again, port));
     const bool ended = session.waitForFinished(30000);
-    const QByteArray log = session.readAll();
+    log += session.readAll();
     QVERIFY2(ended, log.constData());
     QCOMPARE(session.exitCode(), 0);
     again.kill();

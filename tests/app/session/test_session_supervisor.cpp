@@ -83,6 +83,11 @@ class TestSessionSupervisor : public QObject {
     const fivrs::recording::Recording rec = fivrs::recording::readRecording(dir.filePath("rec").toStdString());
     QCOMPARE(rec.meta.participant, std::string("p01"));
     QVERIFY(rec.burrChanges.size() >= 1);
+    // The view camera's pose, every presented frame, on the session clock with the rest.
+    QVERIFY(rec.cameraPoses.size() >= 2);
+    QVERIFY(rec.cameraPoses.back().time <= rec.endTime() + 1e-9);
+    const auto& q = rec.cameraPoses.back().pose.rotation;
+    QVERIFY(std::abs(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3] - 1.0) < 1e-6);
   }
 
   // A crash (SIGKILL) and a hang (SIGSTOP: no heartbeat, no exit) are both seen within 2 s, the
@@ -91,7 +96,7 @@ class TestSessionSupervisor : public QObject {
     QTest::addColumn<int>("signal");
     QTest::addColumn<State>("expected");
     QTest::newRow("crash") << int(SIGKILL) << State::Crashed;
-    QTest::newRow("hang") << int(SIGSTOP) << State::Hung;
+    QTest::newRow("hang") << int(SIGSTOP) << State::Hung;  // then killed
   }
   void detectsAFailureWithinTwoSecondsAndRestarts() {
     QFETCH(int, signal);
@@ -99,6 +104,7 @@ class TestSessionSupervisor : public QObject {
     QTemporaryDir dir;
     SessionSupervisor s;
     s.setExecutable(FIVRS_SESSION_BIN);
+    s.setKillHungAfterMs(2500);
     QString error;
     QVERIFY2(s.start(demoOptions(dir.filePath("rec")), &error), qPrintable(error));
     waitRunningAndRecording(s);
@@ -108,12 +114,31 @@ class TestSessionSupervisor : public QObject {
     ::kill(pid_t(s.pid()), signal);
     QVERIFY(waitFor([&] { return s.state() == expected; }, 5000));
     QVERIFY2(t.elapsed() < 2000, qPrintable(QString::number(t.elapsed())));
-    QVERIFY(waitFor([&] { return !s.running(); }, 5000));
+    QVERIFY(waitFor([&] { return !s.running(); }, 8000));
+    if (expected == State::Hung) QCOMPARE(s.state(), State::Killed);
     QVERIFY(checked.count() == 1 || checked.wait(5000));
     QCOMPARE(checked[0][0].toInt(), checked[0][1].toInt());  // every file readable
     QVERIFY(checked[0][1].toInt() >= 1);
     QVERIFY2(s.start(demoOptions(dir.filePath("rec2")), &error), qPrintable(error));
     QVERIFY(waitFor([&] { return s.state() == State::Running; }, 60000));
+    s.stop();
+    QVERIFY(waitFor([&] { return s.state() == State::Ended; }, 15000));
+  }
+
+  // A long stall (a slow frame on a software renderer) is reported but not killed: when the
+  // session answers again it is running again.
+  void aStallThatRecoversIsNotKilled() {
+    QTemporaryDir dir;
+    SessionSupervisor s;
+    s.setExecutable(FIVRS_SESSION_BIN);
+    s.setKillHungAfterMs(8000);
+    QString error;
+    QVERIFY2(s.start(demoOptions(dir.filePath("rec")), &error), qPrintable(error));
+    waitRunningAndRecording(s);
+    ::kill(pid_t(s.pid()), SIGSTOP);
+    QVERIFY(waitFor([&] { return s.state() == State::Hung; }, 5000));
+    ::kill(pid_t(s.pid()), SIGCONT);
+    QVERIFY(waitFor([&] { return s.state() == State::Running; }, 5000));
     s.stop();
     QVERIFY(waitFor([&] { return s.state() == State::Ended; }, 15000));
   }
