@@ -56,6 +56,8 @@ void EyeTrackingSession::restart() {
   if (!tracker_) return;
   tracker_->stop();
   lastState_ = eyetracking::TrackerState::Stopped;
+  connectsSeen_ = 0;
+  lossNoted_ = false;
   tracker_->start(drill_->sessionClock());
 }
 
@@ -82,20 +84,26 @@ void EyeTrackingSession::poll(double verticalFovDeg, double aspect) {
   fovDeg_ = verticalFovDeg;
   aspect_ = aspect;
   const eyetracking::TrackerStatus s = tracker_->status();
-  if (s.state != lastState_) {
-    using S = eyetracking::TrackerState;
-    if (s.state == S::Connected) {
-      drill_->noteEvent(sim::SimEventKind::EyeTrackerConnected);
-      emit logged(tr("Eye tracker connected (clock offset %1 ms, round trip %2 ms).")
-                      .arg(s.clockOffsetS * 1000, 0, 'f', 1).arg(s.roundTripS * 1000, 0, 'f', 1));
-      // The first connection starts the calibration, as FIVRS did at the start of a session.
-      if (s.connects == 1 && calibration_.phase() == CalibrationSequence::Phase::Idle) calibrationWanted_ = true;
-    } else if (lastState_ == S::Connected) {
-      drill_->noteEvent(sim::SimEventKind::EyeTrackerLost);
-      emit logged(tr("Eye tracker lost: %1 (the session goes on; it reconnects by itself)").arg(QString::fromStdString(s.message)));
-    }
-    lastState_ = s.state;
+  using S = eyetracking::TrackerState;
+  const auto noteLost = [&] {
+    drill_->noteEvent(sim::SimEventKind::EyeTrackerLost);
+    emit logged(tr("Eye tracker lost: %1 (the session goes on; it reconnects by itself)").arg(QString::fromStdString(s.message)));
+    lossNoted_ = true;
+  };
+  if (s.state != lastState_ && lastState_ == S::Connected) noteLost();
+  // A connection the session has not noted yet. Counted rather than seen as a state change, so a
+  // loss and reconnection quicker than one frame still leave both events in the recording.
+  if (s.connects > connectsSeen_) {
+    if (connectsSeen_ > 0 && !lossNoted_) noteLost();
+    connectsSeen_ = s.connects;
+    lossNoted_ = false;
+    drill_->noteEvent(sim::SimEventKind::EyeTrackerConnected);
+    emit logged(tr("Eye tracker connected (clock offset %1 ms, round trip %2 ms).")
+                    .arg(s.clockOffsetS * 1000, 0, 'f', 1).arg(s.roundTripS * 1000, 0, 'f', 1));
+    // The first connection starts the calibration, as FIVRS did at the start of a session.
+    if (s.connects == 1 && calibration_.phase() == CalibrationSequence::Phase::Idle) calibrationWanted_ = true;
   }
+  lastState_ = s.state;
   if (calibrationWanted_) calibrate();
 
   batch_.clear();

@@ -63,6 +63,8 @@ class EyeTrackingSession : public QObject {
   bool calibrationWanted_ = false, resultKnown_ = false;
   double fovDeg_ = 30, aspect_ = 1;
   eyetracking::TrackerState lastState_ = eyetracking::TrackerState::Stopped;
+  uint64_t connectsSeen_ = 0;  // connections noted in the recording
+  bool lossNoted_ = false;     // since the last connection
   vtkSmartPointer<vtkActor> target_;
   sim::GazeBatch batch_;
 };
