@@ -3,6 +3,11 @@
 #include <cmath>
 
 #include <vtkCamera.h>
+#include <vtkRenderer.h>
+
+#include "DrillSession.h"
+#include "devices/InputMixer.h"
+#include "widgets/View3DWidget.h"
 
 namespace fivrs {
 
@@ -34,6 +39,13 @@ sim::Quat cameraFrame(vtkCamera* camera) {
     q = {(z[0] + x[2]) / s, (z[1] + y[2]) / s, 0.25 * s, (x[1] - y[0]) / s};
   }
   return q;
+}
+
+void showDrillIn(View3DWidget* view, DrillSession* session) {
+  const sim::DrillState& s = session->state();
+  view->setDrill(s.burr.position, s.burr.axis(), s.burrSpec.diameterMm, s.burrSpec.type == sim::BurrType::Diamond,
+                 s.drillOn && s.speed > 0, !session->warningText().isEmpty());
+  session->mixer()->setMotionFrame(cameraFrame(view->renderer()->GetActiveCamera()));
 }
 
 }  // namespace fivrs

@@ -1,6 +1,6 @@
 #pragma once
 // The camera's frame (x right, y up, z towards the viewer) as a quaternion in LPS, so the
-// keyboard and SpaceMouse move the drill the way the 3D view looks.
+// keyboard and SpaceMouse move the drill the way the 3D view looks; and the drill drawn in a view.
 #include "sim/Pose.h"
 
 class vtkCamera;
@@ -8,5 +8,10 @@ class vtkCamera;
 namespace fivrs {
 
 sim::Quat cameraFrame(vtkCamera* camera);
+
+class DrillSession;
+class View3DWidget;
+// Draws the session's drill in the view and makes the devices move it the way the view looks.
+void showDrillIn(View3DWidget* view, DrillSession* session);
 
 }  // namespace fivrs

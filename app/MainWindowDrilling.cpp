@@ -128,11 +128,9 @@ bool MainWindow::addRecordingToMetrics(const QString& path, QString* error) {
 }
 
 void MainWindow::showDrillState() {
-  const sim::DrillState& s = drillSession_->state();
-  if (drillSession_->active() && document_->activeDataset() == drillSession_->dataset())
-    view3D_->setDrill(s.burr.position, s.burr.axis(), s.burrSpec.diameterMm, s.burrSpec.type == sim::BurrType::Diamond,
-                      s.drillOn && s.speed > 0, !drillSession_->warningText().isEmpty());
-  drillSession_->mixer()->setMotionFrame(cameraFrame(view3D_->renderer()->GetActiveCamera()));
+  // The drill belongs to the view only while it shows the drilled data set (not a replay).
+  if (drillSession_->active() && document_->activeDataset() == drillSession_->dataset()) showDrillIn(view3D_, drillSession_);
+  else drillSession_->mixer()->setMotionFrame(cameraFrame(view3D_->renderer()->GetActiveCamera()));
 }
 
 void MainWindow::saveDrilledWithDialog() {

@@ -205,9 +205,7 @@ std::optional<session::SessionOptions> SessionDock::options(QString* error) cons
   const QStringList first = startBurr_->currentData().toString().split(':');
   o.burr.diameterMm = first[0].toDouble();
   o.burr.type = first[1] == "diamond" ? sim::BurrType::Diamond : sim::BurrType::Cutting;
-  bool inSet = false;
-  for (double s : o.burrSizesMm) inSet = inSet || s == o.burr.diameterMm;
-  if (!inSet) o.burr.diameterMm = o.burrSizesMm.front();
+  if (!o.allowsBurrSize(o.burr.diameterMm)) o.burr.diameterMm = o.burrSizesMm.front();
   o.output = output_->currentData().toString() == "hmd" ? session::Output::Hmd : session::Output::Window;
   o.screen = screen_->currentData().isValid() ? screen_->currentData().toInt() : -1;
   o.profilePath = profile_->currentData().toString();

@@ -212,11 +212,7 @@ void ImmersiveSession::onFrame() {
 }
 
 void ImmersiveSession::onState() {
-  const sim::DrillState& s = drill_->state();
-  View3DWidget* v = output_->view();
-  v->setDrill(s.burr.position, s.burr.axis(), s.burrSpec.diameterMm, s.burrSpec.type == sim::BurrType::Diamond,
-              s.drillOn && s.speed > 0, !drill_->warningText().isEmpty());
-  drill_->mixer()->setMotionFrame(cameraFrame(v->renderer()->GetActiveCamera()));
+  showDrillIn(output_->view(), drill_);
   updateHud();
 }
 
@@ -267,9 +263,7 @@ void ImmersiveSession::handleCommand(const QJsonObject& c) {
     sim::Burr b;
     b.diameterMm = c.value("burr_mm").toDouble();
     const auto type = sim::parseBurrType(c.value("burr_type").toString("cutting").toStdString());
-    bool inSet = false;
-    for (double s : options_.burrSizesMm) inSet = inSet || std::abs(s - b.diameterMm) < 1e-9;
-    if (!type || !inSet) return reply(false, tr("No such burr in this session's set: %1 mm %2")
+    if (!type || !options_.allowsBurrSize(b.diameterMm)) return reply(false, tr("No such burr in this session's set: %1 mm %2")
                                                  .arg(b.diameterMm).arg(c.value("burr_type").toString()));
     b.type = *type;
     drill_->setBurr(b);

@@ -56,6 +56,12 @@ bool isStandardSize(double mm) {
 
 }  // namespace
 
+bool SessionOptions::allowsBurrSize(double mm) const {
+  for (double s : burrSizesMm)
+    if (std::abs(s - mm) < 1e-9) return true;
+  return false;
+}
+
 QStringList SessionOptions::toArguments() const {
   QStringList a{"--anatomy", anatomy, "--output", output == Output::Hmd ? "hmd" : "window"};
   if (screen >= 0) a << "--screen" << QString::number(screen);
@@ -134,9 +140,7 @@ std::optional<SessionOptions> parseSessionOptions(const QStringList& arguments, 
   if (!burr || !isStandardSize(burr->diameterMm))
     return fail(QString("--burr needs MM[:cutting|diamond] with MM one of 1, 2, 4, 6, not '%1'").arg(p.cli.value(p.burr)));
   o.burr = *burr;
-  bool inSet = false;
-  for (double s : o.burrSizesMm) inSet = inSet || std::abs(s - o.burr.diameterMm) < 1e-9;
-  if (!inSet) return fail(QString("the starting burr (%1 mm) is not in --burrs").arg(o.burr.diameterMm));
+  if (!o.allowsBurrSize(o.burr.diameterMm)) return fail(QString("the starting burr (%1 mm) is not in --burrs").arg(o.burr.diameterMm));
   return o;
 }
 

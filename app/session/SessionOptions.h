@@ -32,6 +32,8 @@ struct SessionOptions {
   std::vector<double> burrSizesMm{1.0, 2.0, 4.0, 6.0};
   sim::Burr burr;
 
+  // Whether a burr of this size is in the session's set.
+  bool allowsBurrSize(double mm) const;
   // The arguments that reproduce these options (the workstation launches with them).
   QStringList toArguments() const;
 };
