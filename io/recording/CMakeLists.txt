@@ -10,7 +10,7 @@ add_library(fivrs_io_recording STATIC
   Hdf5Column.cpp Hdf5Column.h
   GroupWriters.cpp GroupWriters.h
   GazeWriter.cpp GazeWriter.h
-  VisionWriter.cpp VisionWriter.h CameraQueue.h
+  VisionWriter.cpp VisionWriter.h ChunkDeflater.cpp ChunkDeflater.h CameraQueue.h
   MetadataIo.cpp MetadataIo.h
   RecordingFile.cpp RecordingFile.h
   EventText.cpp EventText.h
@@ -29,7 +29,10 @@ else()
   target_link_libraries(fivrs_io_recording PUBLIC ${HDF5_CXX_LIBRARIES} ${HDF5_LIBRARIES})
 endif()
 find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 target_link_libraries(fivrs_io_recording PUBLIC fivrs_sim fivrs_core Qt6::Core Threads::Threads)
+target_link_libraries(fivrs_io_recording PRIVATE PkgConfig::LIBDEFLATE)
 
 # Replaying a recording onto its anatomy needs the readers of every format (fivrs_io).
 add_library(fivrs_io_replay STATIC ReplayCarving.cpp ReplayCarving.h RecordingMetrics.cpp RecordingMetrics.h)

@@ -19,6 +19,12 @@ Hdf5Column* GroupWriter::column(const char* name, const H5::DataType& type, hsiz
   return columns_.back().get();
 }
 
+Hdf5Column* GroupWriter::link(const char* name, const Hdf5Column& target) {
+  if (H5Lcreate_hard(target.id(), ".", group_.getId(), name, H5P_DEFAULT, H5P_DEFAULT) < 0)
+    throw H5::GroupIException("GroupWriter::link", std::string("cannot link ") + name);
+  return nullptr;
+}
+
 GroupWriter::~GroupWriter() {
   columns_.clear();
   try {
@@ -37,6 +43,12 @@ void GroupWriter::write() {
   for (auto& c : columns_) c->write();
 }
 
+void GroupWriter::writeDue(int holdCommits) {
+  if (columns_.empty()) return;
+  const std::size_t rows = columns_.front()->rowsDue(holdCommits);
+  for (auto& c : columns_) c->write(rows);
+}
+
 std::size_t GroupWriter::pendingBytes() const {
   std::size_t n = 0;
   for (const auto& c : columns_) n += c->pendingBytes();
@@ -50,7 +62,7 @@ RemovalWriter::RemovalWriter(H5::H5File& file, const StorageLayout& layout)
       ijk_(column("voxel_removed", kI32, 3, layout.voxels)),
       label_(column("voxel_label", kI32, 0, layout.voxels)),
       layer_(column("voxel_layer", kI32, 0, layout.voxels)),
-      time_(column("voxel_time_stamp", kF64, 0, layout.voxels)),
+      time_(column("voxel_time_stamp", kF64, 0, layout.voxelTimes)),
       index_(column("event_index", kU64, 0, layout.voxels)) {}
 
 void RemovalWriter::add(const sim::VoxelRemoval& r) {
@@ -67,7 +79,7 @@ RestorationWriter::RestorationWriter(H5::H5File& file, const StorageLayout& layo
       ijk_(column("voxel_restored", kI32, 3, layout.voxels)),
       label_(column("voxel_label", kI32, 0, layout.voxels)),
       layer_(column("voxel_layer", kI32, 0, layout.voxels)),
-      time_(column("time_stamp", kF64, 0, layout.voxels)),
+      time_(column("time_stamp", kF64, 0, layout.voxelTimes)),
       before_(column("removals_before", kU64, 0, layout.voxels)) {}
 
 void RestorationWriter::add(const sim::VoxelRestoration& r) {
@@ -93,15 +105,15 @@ void BurrWriter::add(double time, const sim::Burr& burr) {
   time_->add(&time);
 }
 
-WrenchWriter::WrenchWriter(H5::H5File& file, const StorageLayout& layout)
+WrenchWriter::WrenchWriter(H5::H5File& file, const StorageLayout& layout, const Hdf5Column* sharedTime)
     : GroupWriter(file, kForceGroup),
       wrench_(column("wrench", kF64, 6, layout.continuous)),
-      time_(column("time_stamp", kF64, 0, layout.continuous)) {}
+      time_(sharedTime ? link("time_stamp", *sharedTime) : column("time_stamp", kF64, 0, layout.continuous)) {}
 
 void WrenchWriter::add(double time, const Vec3& force, const Vec3& torque) {
   const double w[6] = {force[0], force[1], force[2], torque[0], torque[1], torque[2]};
   wrench_->add(w);
-  time_->add(&time);
+  if (time_) time_->add(&time);
 }
 
 EventWriter::EventWriter(H5::H5File& file, const StorageLayout& layout)
@@ -122,15 +134,16 @@ void EventWriter::add(double time, const std::string& kind, const std::string& v
   number_->add(&number);
 }
 
-PoseWriter::PoseWriter(H5::H5File& file, const std::string& object, const StorageLayout& layout)
+PoseWriter::PoseWriter(H5::H5File& file, const std::string& object, const StorageLayout& layout,
+                       const Hdf5Column* sharedTime)
     : GroupWriter(file, std::string(kPosesGroup) + "/" + object),
-      time_(column("time_stamp", kF64, 0, layout.continuous)),
+      time_(sharedTime ? link("time_stamp", *sharedTime) : column("time_stamp", kF64, 0, layout.continuous)),
       pose_(column("pose", kF64, 7, layout.continuous)) {}
 
 void PoseWriter::add(double time, const sim::Pose& p) {
   const double row[7] = {p.position[0], p.position[1], p.position[2], p.rotation[0],
                          p.rotation[1], p.rotation[2], p.rotation[3]};
-  time_->add(&time);
+  if (time_) time_->add(&time);
   pose_->add(row);
 }
 

@@ -19,7 +19,11 @@ class GroupWriter {
   virtual ~GroupWriter();
   GroupWriter(const GroupWriter&) = delete;
   GroupWriter& operator=(const GroupWriter&) = delete;
+  // Appends every buffered row.
   void write();
+  // Appends the rows due (Hdf5Column::rowsDue, the same number in every column of the group,
+  // which all share one chunk layout), so that readers always see the group's columns equally long.
+  void writeDue(int holdCommits);
   // Closes the datasets and the group; throws what HDF5 reports (their chunks are written here).
   void close();
   std::size_t pendingRows() const;
@@ -28,6 +32,9 @@ class GroupWriter {
  protected:
   GroupWriter(H5::H5File& file, const std::string& path);
   Hdf5Column* column(const char* name, const H5::DataType& type, hsize_t width, const ColumnLayout& layout);
+  // Names `target`'s dataset `name` in this group too (a hard link: one dataset, two paths) and
+  // returns null: the rows are written through `target`.
+  Hdf5Column* link(const char* name, const Hdf5Column& target);
 
  private:
   H5::Group group_;
@@ -66,10 +73,11 @@ class BurrWriter : public GroupWriter {
   Hdf5Column *size_, *type_, *time_;
 };
 
-// drill_force_feedback: wrench (F,6) force N, torque N*m; time_stamp.
+// drill_force_feedback: wrench (F,6) force N, torque N*m; time_stamp, or (sharedTime) a link to
+// the dataset of times another writer writes (PoseWriter::time()).
 class WrenchWriter : public GroupWriter {
  public:
-  WrenchWriter(H5::H5File& file, const StorageLayout& layout);
+  WrenchWriter(H5::H5File& file, const StorageLayout& layout, const Hdf5Column* sharedTime = nullptr);
   void add(double time, const Vec3& force, const Vec3& torque);
 
  private:
@@ -87,11 +95,14 @@ class EventWriter : public GroupWriter {
   Hdf5Column *time_, *kind_, *value_, *number_;
 };
 
-// high_frequency_poses/<object>_pose: time_stamp, pose (P,7) x, y, z, qx, qy, qz, qw.
+// high_frequency_poses/<object>_pose: time_stamp, pose (P,7) x, y, z, qx, qy, qz, qw. With
+// sharedTime, time_stamp is a link to that dataset of times, written by its own writer.
 class PoseWriter : public GroupWriter {
  public:
-  PoseWriter(H5::H5File& file, const std::string& object, const StorageLayout& layout);
+  PoseWriter(H5::H5File& file, const std::string& object, const StorageLayout& layout,
+             const Hdf5Column* sharedTime = nullptr);
   void add(double time, const sim::Pose& pose);
+  const Hdf5Column* time() const { return time_; }
 
  private:
   Hdf5Column *time_, *pose_;

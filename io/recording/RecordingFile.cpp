@@ -16,7 +16,7 @@ namespace fivrs::recording {
 
 RecordingFile::RecordingFile(const std::string& path, const RecordingMetadata& meta, int fileIndex,
                              const FileOptions& options)
-    : path_(path), reserveBytes_(options.reserveBytes) {
+    : path_(path), reserveBytes_(options.reserveBytes), holdCommits_(options.storage.partialChunkHoldCommits) {
   checkFreeSpace();
   try {
     create(meta, fileIndex, options);
@@ -56,10 +56,12 @@ void RecordingFile::create(const RecordingMetadata& meta, int fileIndex, const F
     removals_ = std::make_unique<RemovalWriter>(*file_, s);
     restorations_ = std::make_unique<RestorationWriter>(*file_, s);
     burrs_ = std::make_unique<BurrWriter>(*file_, s);
-    wrenches_ = std::make_unique<WrenchWriter>(*file_, s);
     events_ = std::make_unique<EventWriter>(*file_, s);
+    // One DrillState makes a drill pose, a burr pose and a wrench at one time: the three groups'
+    // time_stamp are one dataset (hard links), written once (a third of the poses' bytes).
     drillPoses_ = std::make_unique<PoseWriter>(*file_, kDrillPose, s);
-    burrPoses_ = std::make_unique<PoseWriter>(*file_, kBurrPose, s);
+    burrPoses_ = std::make_unique<PoseWriter>(*file_, kBurrPose, s, drillPoses_->time());
+    wrenches_ = std::make_unique<WrenchWriter>(*file_, s, drillPoses_->time());
     cameraPoses_ = std::make_unique<PoseWriter>(*file_, kCameraPose, s);
     if (options.gaze) gaze_ = std::make_unique<GazeGroups>(*file_, s);
     if (options.cameraWidth > 0 && options.cameraHeight > 0)
@@ -128,7 +130,7 @@ std::size_t RecordingFile::pendingBytes() const {
 void RecordingFile::commit() {
   if (!open_) return;
   try {
-    for (GroupWriter* w : writers()) w->write();
+    for (GroupWriter* w : writers()) w->writeDue(holdCommits_);
     file_->flush(H5F_SCOPE_GLOBAL);
   } catch (const H5::Exception& e) {
     fail("cannot write to", e);

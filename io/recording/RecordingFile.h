@@ -69,7 +69,8 @@ class RecordingFile {
   bool add(const CameraFrame& frame);
   void addCameraPose(double time, const sim::Pose& pose) { cameraPoses_->add(time, pose); }
 
-  // Writes what is buffered, flushes, renews the reserve. Throws RecordingSpaceError when the
+  // Writes what is due (full chunks; rows of a chunk that is not full once they were held
+  // through StorageLayout::partialChunkHoldCommits commits), flushes, renews the reserve. Throws RecordingSpaceError when the
   // reserve cannot be renewed (the data is flushed; close() next), std::runtime_error otherwise.
   void commit();
   // Writes what is pending and closes; the object is finished afterwards. Throws on failure.
@@ -96,6 +97,7 @@ class RecordingFile {
 
   std::string path_;
   std::size_t reserveBytes_;
+  int holdCommits_;
   bool reserveSupported_ = true;
   // Heap-held so that a file whose H5Fclose failed can be let go of without a second close:
   // HDF5 1.10.8 crashes (H5F__close) when such a file is closed again.

@@ -37,7 +37,7 @@ struct RecorderOptions {
   // files of that session exist in the folder already.
   std::string sessionId;
   double batchSeconds = 30.0;    // simulation seconds per file; <= 0: one file
-  double flushSeconds = 0.5;     // wall seconds between flushes: what a kill can lose
+  double flushSeconds = 0.2;     // wall seconds between commits (+ flush)
   int drainMilliseconds = 5;     // how often the rings are emptied
   // Disk blocks held beyond each file's end, so that running out of space is noticed before a
   // write that would damage the file (RecordingFile.h). Rows are committed before a quarter of

@@ -1,5 +1,7 @@
 #include "VisionWriter.h"
 
+#include <algorithm>
+
 #include "Hdf5Util.h"
 #include "RecordingSchema.h"
 
@@ -7,6 +9,7 @@ namespace fivrs::recording {
 
 VisionWriter::VisionWriter(H5::H5File& file, int width, int height, int gzipLevel)
     : width_(width), height_(height), gzip_(gzipLevel) {
+  if (gzip_ > 0) deflater_ = std::make_unique<ChunkDeflater>(gzip_);
   group_ = ensureGroup(file, kVisionGroup);
   left_ = create(group_, "l_img", H5::PredType::NATIVE_UINT8, 3);
   right_ = create(group_, "r_img", H5::PredType::NATIVE_UINT8, 3);
@@ -27,9 +30,9 @@ H5::DataSet VisionWriter::create(H5::Group& g, const char* name, const H5::DataT
   const hsize_t chunk[4] = {1, h, w, channels};
   H5::DSetCreatPropList p;
   p.setChunk(rank, chunk);
-  if (gzip_ > 0) {
+  if (gzip_ > 0) {  // what ChunkDeflater writes; readers decode with these filters
     p.setShuffle();
-    p.setDeflate(gzip_);
+    p.setDeflate(std::min(gzip_, 9));
   }
   return g.createDataSet(name, type, H5::DataSpace(rank, dims, maxDims), p);
 }
@@ -39,10 +42,17 @@ void VisionWriter::append(H5::DataSet& d, const void* data, const H5::DataType& 
   const hsize_t h = hsize_t(height_), w = hsize_t(width_);
   const hsize_t n[4] = {rows + 1, h, w, channels}, start[4] = {rows, 0, 0, 0}, count[4] = {1, h, w, channels};
   d.extend(n);
+  const std::size_t bytes = type.getSize() * h * w * (channels ? channels : 1);
+  bytes_ += bytes;
+  if (deflater_) {  // one frame is one chunk
+    const ChunkDeflater::Chunk c = deflater_->compress(data, bytes, type.getSize());
+    if (H5Dwrite_chunk(d.getId(), H5P_DEFAULT, c.filterMask, start, c.bytes, c.data) < 0)
+      throw H5::DataSetIException("VisionWriter", "H5Dwrite_chunk failed");
+    return;
+  }
   H5::DataSpace fs = d.getSpace();
   fs.selectHyperslab(H5S_SELECT_SET, count, start);
   d.write(data, type, H5::DataSpace(rank, count), fs);
-  bytes_ += type.getSize() * h * w * (channels ? channels : 1);
 }
 
 bool VisionWriter::add(const CameraFrame& f) {

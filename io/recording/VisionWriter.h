@@ -4,20 +4,25 @@
 // file when the session records cameras (SWMR allows no new datasets later), empty until frames
 // come; a camera that is off keeps its dataset empty. One frame per chunk, written as it
 // arrives: a frame is megabytes, so buffering several would outgrow the file's disk reserve.
-// Compression by measurement (fivrs-bench record_cpu_share, rendered-looking 640x480 frames):
-// deflate 1 + shuffle 46 ms CPU and 1.0 MB per frame; deflate 4 + shuffle 54 ms, 0.9 MB;
-// without shuffle both cost more (56 / 100 ms); uncompressed 5 ms but 4.0 MB.
+// Compression by measurement (fivrs-bench record_cpu_share, rendered-looking 640x480 frames, CPU
+// per frame of four images): HDF5's deflate 1 + shuffle (zlib) 33 ms and 1.0 MB; deflate 4 +
+// shuffle 44 ms, 0.9 MB; uncompressed 1.7 ms but 4.0 MB. So each frame is compressed here, as
+// the datasets' shuffle + deflate pipeline would, with libdeflate (ChunkDeflater.h) and stored
+// with H5Dwrite_chunk: about half zlib's CPU, readable by any HDF5 reader.
 #include <H5Cpp.h>
 
 #include <cstdint>
+#include <memory>
 #include <string>
 
+#include "ChunkDeflater.h"
 #include "core/CameraFrame.h"
 
 namespace fivrs::recording {
 
 class VisionWriter {
  public:
+  // gzipLevel: libdeflate's level (1 fastest); 0 stores the frames uncompressed.
   VisionWriter(H5::H5File& file, int width, int height, int gzipLevel = 1);
   ~VisionWriter();
   VisionWriter(const VisionWriter&) = delete;
@@ -36,6 +41,7 @@ class VisionWriter {
   void append(H5::DataSet& d, const void* data, const H5::DataType& type, hsize_t channels, hsize_t rows);
 
   int width_, height_, gzip_;
+  std::unique_ptr<ChunkDeflater> deflater_;
   H5::Group group_;
   H5::DataSet left_, right_, segm_, depth_, time_;
   hsize_t rows_ = 0, leftRows_ = 0, rightRows_ = 0, segmRows_ = 0, depthRows_ = 0;

@@ -4,7 +4,7 @@
 fivrs_add_test(test_recording
   SOURCES RecordingTest.h RecordingTestUtil.h SyntheticSession.h SyntheticSession.cpp
           test_recording_main.cpp test_recording_roundtrip.cpp test_recording_failures.cpp
-          test_recording_crash.cpp
+          test_recording_crash.cpp test_recording_storage.cpp
   LIBS fivrs_io_recording)
 target_compile_definitions(test_recording PRIVATE FIVRS_RECORDING_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 set_tests_properties(test_recording PROPERTIES TIMEOUT 240)

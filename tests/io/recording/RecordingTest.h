@@ -30,6 +30,9 @@ class TestRecording : public QObject {
   void unwritableFolderKeepsDraining();
   void diskFullKeepsWrittenFilesIntact();
   void readerErrorsNameTheFile();
+  // test_recording_storage.cpp
+  void partialChunksWaitForTheirHold();
+  void cameraChunksDecodeExactly();
   // test_recording_crash.cpp
   void sigkillLosesAtMostOneSecond();
 };

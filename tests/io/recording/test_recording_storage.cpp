@@ -1,0 +1,152 @@
+// How rows and frames are stored: rows of an unfinished chunk wait in memory (through up to 2 commits),
+// the three 1 kHz groups share one time_stamp dataset, and camera frames compressed outside
+// HDF5 (ChunkDeflater + H5Dwrite_chunk) decode exactly through HDF5's own filters.
+#include <QTemporaryDir>
+
+#include <H5Cpp.h>
+
+#include <cstring>
+#include <random>
+
+#include "RecordingTest.h"
+#include "RecordingTestUtil.h"
+#include "io/recording/Hdf5Util.h"
+#include "io/recording/RecordingFile.h"
+#include "io/recording/RecordingSchema.h"
+
+using namespace fivrs;
+using namespace fivrs::rectest;
+
+namespace {
+
+const std::string kPoses = std::string(recording::kPosesGroup) + "/";
+
+sim::DrillState stateAt(int n) {
+  sim::DrillState s;
+  s.time = 0.001 * n;
+  s.goal.position = {double(n), 0, 0};
+  s.burr.position = {0, double(n), 0};
+  s.force = {0, 0, double(n)};
+  return s;
+}
+
+// Rows of `dataset` in the file as another process sees it now (SWMR read of a live file).
+hsize_t rowsOnDisk(const std::string& path, const std::string& dataset) {
+  recording::QuietHdf5Errors quiet;
+  const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY | H5F_ACC_SWMR_READ, recording::fileAccess(true).getId());
+  if (f < 0) return hsize_t(-1);
+  const hid_t d = H5Dopen2(f, dataset.c_str(), H5P_DEFAULT);
+  hsize_t dims[2] = {0, 0};
+  if (d >= 0) {
+    const hid_t s = H5Dget_space(d);
+    H5Sget_simple_extent_dims(s, dims, nullptr);
+    H5Sclose(s);
+    H5Dclose(d);
+  }
+  H5Fclose(f);
+  return d >= 0 ? dims[0] : hsize_t(-1);
+}
+
+template <typename T>
+std::vector<T> readAll(const std::string& path, const std::string& dataset, const H5::PredType& type) {
+  H5::H5File f(path, H5F_ACC_RDONLY, H5::FileCreatPropList::DEFAULT, recording::fileAccess(true));
+  H5::DataSet d = f.openDataSet(dataset);
+  const hssize_t n = d.getSpace().getSimpleExtentNpoints();
+  std::vector<T> v(static_cast<std::size_t>(n));
+  if (n > 0) d.read(v.data(), type);
+  return v;
+}
+
+}  // namespace
+
+void TestRecording::partialChunksWaitForTheirHold() {
+  QTemporaryDir dir;
+  for (int hold : {2, 0}) {
+    const std::string path = dir.filePath(QString("hold%1.h5").arg(hold)).toStdString();
+    recording::FileOptions o;
+    o.storage.continuous.chunkRows = 8;
+    o.storage.partialChunkHoldCommits = hold;
+    recording::RecordingFile file(path, SyntheticSession::metadata(), 0, o);
+    for (int n = 0; n < 20; ++n) file.add(stateAt(n));
+    file.commit();
+    // Two full chunks are written at once; the 4 rows of the third wait through 2 commits. Every
+    // column of a group has as many rows as the others.
+    const hsize_t expected = hold > 0 ? 16 : 20;
+    for (const std::string& d : {kPoses + "drill_pose/time_stamp", kPoses + "drill_pose/pose", kPoses + "burr_pose/pose",
+                                 kPoses + "burr_pose/time_stamp", std::string(recording::kForceGroup) + "/wrench",
+                                 std::string(recording::kForceGroup) + "/time_stamp"})
+      QVERIFY2(rowsOnDisk(path, d) == expected,
+               qPrintable(QString("%1: %2 rows on disk, expected %3").arg(d.c_str()).arg(rowsOnDisk(path, d)).arg(expected)));
+    QCOMPARE(file.pendingRows(), std::size_t(20 - expected));
+    file.add(stateAt(20));  // same unfinished chunk: its hold goes on
+    file.commit();
+    QCOMPARE(rowsOnDisk(path, kPoses + "drill_pose/pose"), hold > 0 ? hsize_t(16) : hsize_t(21));
+    file.commit();  // held through 2 commits: written at the third
+    QCOMPARE(rowsOnDisk(path, kPoses + "drill_pose/pose"), hold > 0 ? hsize_t(21) : hsize_t(21));
+    for (int n = 21; n < 24; ++n) file.add(stateAt(n));  // completes the third chunk: written at once
+    file.commit();
+    QCOMPARE(rowsOnDisk(path, kPoses + "drill_pose/pose"), hsize_t(24));
+    for (int n = 24; n < 26; ++n) file.add(stateAt(n));
+    file.commit();
+    QCOMPARE(rowsOnDisk(path, kPoses + "drill_pose/pose"), hold > 0 ? hsize_t(24) : hsize_t(26));
+    file.close();
+    QCOMPARE(rowsOnDisk(path, kPoses + "drill_pose/pose"), hsize_t(26));
+    // One time_stamp for the three groups: the same values under every name.
+    const auto drill = readAll<double>(path, kPoses + "drill_pose/time_stamp", H5::PredType::NATIVE_DOUBLE);
+    QCOMPARE(drill.size(), std::size_t(26));
+    QCOMPARE(readAll<double>(path, kPoses + "burr_pose/time_stamp", H5::PredType::NATIVE_DOUBLE), drill);
+    QCOMPARE(readAll<double>(path, std::string(recording::kForceGroup) + "/time_stamp", H5::PredType::NATIVE_DOUBLE),
+             drill);
+    const auto wrench = readAll<double>(path, std::string(recording::kForceGroup) + "/wrench", H5::PredType::NATIVE_DOUBLE);
+    QCOMPARE(wrench[19 * 6 + 2], 19.0);
+  }
+}
+
+void TestRecording::cameraChunksDecodeExactly() {
+  QTemporaryDir dir;
+  const std::string path = dir.filePath("frames.h5").toStdString();
+  const int w = 64, h = 48;
+  std::mt19937 random(7);
+  std::vector<CameraFrame> frames(3);
+  for (std::size_t n = 0; n < frames.size(); ++n) {
+    CameraFrame& f = frames[n];
+    f.time = 0.1 * double(n);
+    f.width = w;
+    f.height = h;
+    f.left.resize(std::size_t(w) * h * 3);
+    for (auto& b : f.left) b = static_cast<uint8_t>(random());  // noise: stored as it is
+    f.right.resize(f.left.size());
+    for (std::size_t i = 0; i < f.right.size(); ++i) f.right[i] = static_cast<uint8_t>((i / 3) % w + n);
+    f.segmentation.assign(f.left.size(), 0);
+    std::fill(f.segmentation.begin(), f.segmentation.begin() + 3 * w * 10, uint8_t(200));
+    f.depthMm.resize(std::size_t(w) * h);
+    for (std::size_t i = 0; i < f.depthMm.size(); ++i) f.depthMm[i] = 150.0f + 0.01f * float(i % w) + float(n);
+  }
+  {
+    recording::FileOptions o;
+    o.cameraWidth = w;
+    o.cameraHeight = h;
+    recording::RecordingFile file(path, SyntheticSession::metadata(), 0, o);
+    for (const CameraFrame& f : frames) QVERIFY(file.add(f));
+    file.close();
+  }
+  const std::string g = std::string(recording::kVisionGroup) + "/";
+  const auto left = readAll<uint8_t>(path, g + "l_img", H5::PredType::NATIVE_UINT8);
+  const auto right = readAll<uint8_t>(path, g + "r_img", H5::PredType::NATIVE_UINT8);
+  const auto segm = readAll<uint8_t>(path, g + "segm", H5::PredType::NATIVE_UINT8);
+  const auto depth = readAll<float>(path, g + "depth", H5::PredType::NATIVE_FLOAT);
+  const std::size_t rgb = std::size_t(w) * h * 3, px = std::size_t(w) * h;
+  QCOMPARE(left.size(), rgb * frames.size());
+  QCOMPARE(depth.size(), px * frames.size());
+  for (std::size_t n = 0; n < frames.size(); ++n) {
+    QVERIFY(std::equal(frames[n].left.begin(), frames[n].left.end(), left.begin() + long(n * rgb)));
+    QVERIFY(std::equal(frames[n].right.begin(), frames[n].right.end(), right.begin() + long(n * rgb)));
+    QVERIFY(std::equal(frames[n].segmentation.begin(), frames[n].segmentation.end(), segm.begin() + long(n * rgb)));
+    QVERIFY(std::memcmp(frames[n].depthMm.data(), depth.data() + n * px, px * sizeof(float)) == 0);
+  }
+  // The compressible images are stored compressed, the noise as it is (the filters skipped).
+  H5::H5File f(path, H5F_ACC_RDONLY, H5::FileCreatPropList::DEFAULT, recording::fileAccess(true));
+  QVERIFY(f.openDataSet(g + "segm").getStorageSize() < rgb * frames.size() / 10);
+  QVERIFY(f.openDataSet(g + "depth").getStorageSize() < px * sizeof(float) * frames.size() / 2);
+  QCOMPARE(f.openDataSet(g + "l_img").getStorageSize(), hsize_t(rgb * frames.size()));
+}
