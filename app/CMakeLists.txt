@@ -13,6 +13,7 @@ add_library(fivrs_app STATIC
   MainWindow.cpp MainWindow.h
   AboutDialog.cpp AboutDialog.h
   BackgroundLoader.cpp BackgroundLoader.h
+  RunResponsively.cpp RunResponsively.h
   DicomBrowserDock.cpp DicomBrowserDock.h
   DrillSoundPlayer.cpp DrillSoundPlayer.h
   DrillSession.cpp DrillSession.h

@@ -1,5 +1,6 @@
 // MainWindow's drilling part: the live session over the active data set, its sound, the keyboard
 // as a drilling device on the 3D view, the Drill dock, and the drill drawn in the 3D view.
+#include <QDir>
 #include <QFileDialog>
 #include <QMessageBox>
 #include <QStatusBar>
@@ -16,6 +17,7 @@
 #include "DrillSoundPlayer.h"
 #include "MetricsDock.h"
 #include "RecordingsDock.h"
+#include "RunResponsively.h"
 #include "SessionDock.h"
 #include "SessionSupervisor.h"
 #include "io/recording/RecordingMetrics.h"
@@ -115,11 +117,22 @@ MainWindow::DrillingPanels MainWindow::buildDrilling() {
 }
 
 bool MainWindow::addRecordingToMetrics(const QString& path, QString* error) {
+  struct Computed {
+    QString label;
+    sim::MetricsInput input;
+    sim::SessionMetrics metrics;
+  };
   try {
-    const recording::Recording rec = recording::readRecording(path.toStdString());
-    const sim::MetricsInput input = recording::metricsInput(rec);
-    const QString label = QString::fromStdString(rec.meta.participant + " " + rec.meta.sessionId);
-    metrics_->addSession(label, sim::computeSessionMetrics(input), input);
+    // Reading a long session and its gaze frames takes seconds: off the GUI thread.
+    Computed c = runResponsively<Computed>(this, tr("Computing the metrics of %1...").arg(QDir::toNativeSeparators(path)), [&] {
+      const recording::Recording rec = recording::readRecording(path.toStdString());
+      Computed out;
+      out.input = recording::metricsInput(rec);
+      out.metrics = sim::computeSessionMetrics(out.input);
+      out.label = QString::fromStdString(rec.meta.participant + " " + rec.meta.sessionId);
+      return out;
+    });
+    metrics_->addSession(c.label, c.metrics, c.input);
     return true;
   } catch (const std::exception& e) {
     if (error) *error = QString::fromUtf8(e.what());

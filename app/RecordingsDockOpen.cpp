@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "RecordingsDock.h"
+#include "RunResponsively.h"
 #include "ReplayModel.h"
 #include "core/Document.h"
 #include "io/recording/ReplayCarving.h"
@@ -49,8 +50,10 @@ bool RecordingsDock::openRecording(const QString& path, const QString& sessionId
         wait.emplace();
       }
     }
-    // Its messages name the file and what is wrong with it.
-    rec = recording::readRecording(path.toStdString(), sessionId.toStdString());
+    // Its messages name the file and what is wrong with it. A 20-minute session takes seconds.
+    rec = runResponsively<recording::Recording>(this, tr("Reading %1...").arg(QDir::toNativeSeparators(path)), [&] {
+      return recording::readRecording(path.toStdString(), sessionId.toStdString());
+    });
   } catch (const std::exception& e) {
     fail(QString::fromStdString(e.what()));
     return false;

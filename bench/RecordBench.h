@@ -128,6 +128,9 @@ VisionResult writeVision(const std::string& path, double rateHz, double duration
 struct FrameCost {
   double cpuMs = 0, mb = 0;
 };
-FrameCost frameCost(int level);
+FrameCost frameCost(int level, bool viaHdf5 = false);
+// Bytes of `frames` written frames in the peer layout: each image raw, in one gzip-6 stream (the
+// frames cycle through the distinct ones, each compressed once).
+double gzip6FrameBytes(int frames);
 
 }  // namespace fivrs::bench::record

@@ -121,9 +121,9 @@ std::vector<Frame>& frames() {
 // mode like a batch file, flushed every 0.5 s of wall time.
 class VisionFile {
  public:
-  explicit VisionFile(const std::string& path, int gzipLevel = 1)
+  explicit VisionFile(const std::string& path, int gzipLevel = 1, bool viaHdf5 = false)
       : file_(path, H5F_ACC_EXCL, H5::FileCreatPropList::DEFAULT, recording::fileAccess(true)),
-        writer_(file_, kW, kH, gzipLevel) {
+        writer_(file_, kW, kH, gzipLevel, viaHdf5) {
     if (H5Fstart_swmr_write(file_.getId()) < 0) throw std::runtime_error("H5Fstart_swmr_write failed");
   }
   void write(double time, Frame& f) {
@@ -183,7 +183,7 @@ VisionResult writeVision(const std::string& path, double rateHz, double duration
 // What a frame costs with another compression: the distinct frames written back to back (not
 // paced) by the same writer; CPU ms and bytes per frame.
 
-FrameCost frameCost(int level) {
+FrameCost frameCost(int level, bool viaHdf5) {
   QTemporaryDir dir;
   auto& all = frames();
   const std::string path = dir.filePath("f.h5").toStdString();
@@ -191,7 +191,7 @@ FrameCost frameCost(int level) {
   const double cpu0 = threadCpu();
   try {
     recording::QuietHdf5Errors quiet;
-    VisionFile w(path, level);
+    VisionFile w(path, level, viaHdf5);
     for (std::size_t n = 0; n < all.size(); ++n) w.write(double(n), all[n]);
     w.close();
   } catch (const std::exception&) {
@@ -203,5 +203,29 @@ FrameCost frameCost(int level) {
   return res;
 }
 
+
+double gzip6FrameBytes(int count) {
+  static const std::vector<double> perFrame = [] {
+    std::vector<double> v;
+    for (const Frame& f : frames()) {
+      uLongf total = 0;
+      auto add = [&](const void* data, std::size_t n) {
+        std::vector<Bytef> out(compressBound(static_cast<uLong>(n)));
+        uLongf len = static_cast<uLongf>(out.size());
+        compress2(out.data(), &len, static_cast<const Bytef*>(data), static_cast<uLong>(n), 6);
+        total += len;
+      };
+      add(f.left.data(), f.left.size());
+      add(f.right.data(), f.right.size());
+      add(f.segmentation.data(), f.segmentation.size());
+      add(f.depthMm.data(), f.depthMm.size() * sizeof(float));
+      v.push_back(double(total));
+    }
+    return v;
+  }();
+  double sum = 0;
+  for (int n = 0; n < count; ++n) sum += perFrame[std::size_t(n) % perFrame.size()];
+  return sum;
+}
 
 }  // namespace fivrs::bench::record

@@ -5,7 +5,8 @@
 //       10 Hz (FIVRS's rate) or 30 Hz. The images go through the recorder's camera writer
 //       (io/recording/VisionWriter) in a thread of their own (RecordCamera.cpp).
 //   record_size_ratio_vs_gzip6: the recorder's bytes per simulated minute over the same data
-//       written plainly (raw little-endian arrays, one gzip-6 stream).
+//       written plainly (raw little-endian arrays, one gzip-6 stream); physics only.
+//   record_size_ratio_vs_gzip6_cameras: the same with the 10 Hz camera frames on both sides.
 //   record_replay_load_s_20min: readRecording() of a 20-minute session.
 //
 // Where the data comes from: 20 s of the real simulation (DrillSimulation, 4 mm cutting burr
@@ -194,8 +195,8 @@ LiveRun runLive(double imageHz) {
   return res;
 }
 
-// The same 20 s recorded as fast as the recorder takes it (so flushed only a few times): how much of
-// the real-time file is the partly filled chunks that every 0.5 s flush rewrites.
+// The same 20 s recorded as fast as the recorder takes it (so committed only a few times): how much
+// of the real-time file is partly filled chunks written more than once.
 uint64_t unflushedBytes() {
   const Capture& c = capture();
   QTemporaryDir dir;
@@ -249,11 +250,16 @@ Figure cpuShare(int hz) {
                   .arg(num(r.simSeconds))
                   .arg(num(r.wall));
   if (hz == 10) {
-    static const FrameCost d4 = frameCost(4), d0 = frameCost(0);
-    behind += QString(" Per frame, written back to back by the same writer: the recorder's deflate 1 + shuffle %1 ms CPU, %2 MB; "
-                      "deflate 4 + shuffle %3 ms, %4 MB; uncompressed %5 ms, %6 MB (raw %7 MB).")
-                  .arg(num(1e3 * r.imageCpu / std::max(1, r.vision.written)))
-                  .arg(num(r.vision.bytes / 1e6 / std::max(1, r.vision.written)))
+    static const FrameCost d1 = frameCost(1), zlib1 = frameCost(1, true), d4 = frameCost(4), d0 = frameCost(0);
+    behind += QString(" Per frame, the distinct frames written back to back by the same writer: the recorder's libdeflate 1 "
+                      "%1 ms CPU, %2 MB; the peer, HDF5's own shuffle + deflate 1 filters (zlib), %3 ms, %4 MB (CPU ratio "
+                      "%5); libdeflate 4 %6 ms, %7 MB; uncompressed %8 ms, %9 MB (raw %10 MB). libdeflate is ~85 % of the "
+                      "image writer's CPU (perf): deflate's floor on these frames.")
+                  .arg(num(d1.cpuMs))
+                  .arg(num(d1.mb))
+                  .arg(num(zlib1.cpuMs))
+                  .arg(num(zlib1.mb))
+                  .arg(num(d1.cpuMs / zlib1.cpuMs))
                   .arg(num(d4.cpuMs))
                   .arg(num(d4.mb))
                   .arg(num(d0.cpuMs))
@@ -266,7 +272,7 @@ Figure cpuShare(int hz) {
       QString("CPU seconds per second of session (1 = one core) of recording %1 s paced in real time: %2; plus %3 Hz "
               "camera frames (two 640x480 RGB, a 640x480 float32 depth and an RGB segmentation, rendered-looking "
               "synthetic frames), written by the recorder's camera writer (io/recording/VisionWriter: "
-              "/vision_data/continuous_data l_img/r_img/segm/depth/time, one frame per chunk, deflate 1 + shuffle) into a SWMR "
+              "/vision_data/continuous_data l_img/r_img/segm/depth/time, one frame per chunk, shuffle + deflate chunks made by libdeflate level 1 and stored with H5Dwrite_chunk) into a SWMR "
               "file of their own flushed every 0.5 s, in their own thread of the same process. Value = recorder (%4: thread %5 s from "
               "/proc/self/task/<tid>/schedstat + start() %6 s + stop() %7 s) + image writer (%8, "
               "CLOCK_THREAD_CPUTIME_ID, %9 frames, worst frame %10 ms, %11 MB/s on disk). Physics-only "
@@ -299,14 +305,13 @@ Figure sizeRatio() {
   const uint64_t fast = unflushedBytes();
   const QString note =
       QString("The recorder's files (%1 file(s), %2 MB for %3 s: %4 MB per simulated minute; recorded in real "
-              "time, so flushed every 0.5 s as in a session) over a plain layout of the same data: every dataset "
+              "time, so committed every 0.2 s as in a session) over a plain layout of the same data: every dataset "
               "read back with readRecording() (%5 poses x2, wrenches, %6 removals, events, burr changes) written as "
               "raw little-endian rows in the schema's types, one array after the other, in one gzip stream at "
               "level 6 (%7 MB per minute; /metadata not counted in the peer). The same data recorded faster than real time, so "
-              "flushed only a few times: %10 MB, ratio %11 (each 0.5 s flush rewrites the partly filled compressed "
-              "chunks). Data: %8. Physics only: the recorder "
-              "records no camera images yet (the 10 Hz frames of record_cpu_share_10hz take %9 MB per minute "
-              "with deflate 4 per frame). Goal < 1.")
+              "committed only a few times: %10 MB, ratio %11 (the difference: chunks written partly filled, after rows "
+              "waited through 3 commits, and again when full). Data: %8. Physics only (the 10 Hz frames of "
+              "record_cpu_share_10hz add %9 MB per minute: record_size_ratio_vs_gzip6_cameras). Goal < 1.")
           .arg(r.files)
           .arg(num(r.recordingBytes / 1e6))
           .arg(num(r.simSeconds))
@@ -319,6 +324,27 @@ Figure sizeRatio() {
           .arg(num(fast / 1e6))
           .arg(num(double(fast) / double(r.gzipBytes)));
   return {double(r.recordingBytes) / double(r.gzipBytes), "ratio", "lower", note};
+}
+
+Figure sizeRatioWithCameras() {
+  const LiveRun& r = live(10);
+  if (!r.error.empty() || r.gzipBytes == 0 || !r.vision.error.empty() || r.vision.written == 0)
+    return {std::nullopt, "ratio", "lower", QString::fromStdString("not measured: " + r.error + " " + r.vision.error)};
+  const double peerFrames = gzip6FrameBytes(r.vision.written);
+  const double ours = double(r.recordingBytes + r.vision.bytes), peer = double(r.gzipBytes) + peerFrames;
+  const QString note =
+      QString("record_size_ratio_vs_gzip6 with the %1 camera frames of the same 10 Hz run on both sides: ours the "
+              "recorder's files (%2 MB) + the frames' file (%3 MB: shuffle + deflate chunks by libdeflate level 1); the "
+              "peer the physics' gzip-6 stream (%4 MB) + every image raw in one gzip-6 stream (%5 MB). %6 MB vs %7 MB "
+              "per simulated minute. The frames are rendered-looking synthetic 640x480 images (RecordCamera.cpp). Goal < 1.")
+          .arg(r.vision.written)
+          .arg(num(r.recordingBytes / 1e6))
+          .arg(num(r.vision.bytes / 1e6))
+          .arg(num(r.gzipBytes / 1e6))
+          .arg(num(peerFrames / 1e6))
+          .arg(num(ours / r.simSeconds * 60 / 1e6))
+          .arg(num(peer / r.simSeconds * 60 / 1e6));
+  return {ours / peer, "ratio", "lower", note};
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -433,6 +459,7 @@ const bool registered = [] {
   new Register("record_cpu_share_10hz", [] { return cpuShare(10); }, Needs::Nothing);
   new Register("record_cpu_share_30hz", [] { return cpuShare(30); }, Needs::Nothing);
   new Register("record_size_ratio_vs_gzip6", [] { return sizeRatio(); }, Needs::Nothing);
+  new Register("record_size_ratio_vs_gzip6_cameras", [] { return sizeRatioWithCameras(); }, Needs::Nothing);
   new Register("record_replay_load_s_20min", [] { return replayLoad(); }, Needs::Nothing);
   return true;
 }();

@@ -3,9 +3,10 @@
 // every few milliseconds (so the haptic thread never waits on disk) and writes batch files
 // "<session>_<NNNN>.h5" into a folder, a new one every `batchSeconds` of simulation time.
 //
-// Crash safety: files are written in HDF5 SWMR mode and flushed every `flushSeconds` of wall
-// time; a SIGKILL at any moment leaves every file readable (h5py: swmr=True for the one being
-// written) with everything up to the last flush.
+// Crash safety: files are written in HDF5 SWMR mode and committed (rows appended, flushed) every
+// `flushSeconds` of wall time; rows of a chunk that is not full wait through up to 3 commits
+// (Hdf5Column.h). A SIGKILL at any moment leaves every file readable (h5py: swmr=True for the one
+// being written) and loses at most the last 0.8 s.
 // Errors (unwritable folder, disk full): lastError() and onError say so, the thread keeps draining
 // and drops what it cannot write (stats().dropped), files already written stay intact (the file
 // being written when the disk fills is closed cleanly with what it has), and a new file is tried

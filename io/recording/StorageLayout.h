@@ -1,10 +1,11 @@
 #pragma once
 // How the recording's datasets are chunked and compressed. The defaults were chosen by measuring
-// (tests/io/recording/recording_probe.cpp `compression`; figures in README.md of this folder):
-// with a flush every 0.5 s, HDF5 rewrites each partly filled compressed chunk at every flush and
-// rarely reuses the space the old copy held, so chunks much larger than what arrives between two
-// flushes make files *larger*, not smaller. Deflate with byte shuffle halves the data; deflate's
-// level hardly matters (1..9 within 2 %), at under 1 % of a core.
+// (tests/io/recording/recording_probe.cpp `compression`, fivrs-bench record_size_ratio_vs_gzip6;
+// figures in README.md of this folder): a chunk written partly filled is written again, to a new
+// place, when more rows come, and SWMR writing never reuses the old place; so rows wait for their
+// chunk to fill (up to partialChunkHoldCommits) and chunks are sized to fill within that wait at
+// the data's rate. Larger chunks compress better (512 rows: 2.4x smaller time stamps than 128).
+// Deflate with byte shuffle halves the data; the level hardly matters, at under 2 % of a core.
 #include <cstddef>
 
 namespace fivrs::recording {

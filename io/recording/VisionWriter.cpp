@@ -7,9 +7,9 @@
 
 namespace fivrs::recording {
 
-VisionWriter::VisionWriter(H5::H5File& file, int width, int height, int gzipLevel)
+VisionWriter::VisionWriter(H5::H5File& file, int width, int height, int gzipLevel, bool viaHdf5)
     : width_(width), height_(height), gzip_(gzipLevel) {
-  if (gzip_ > 0) deflater_ = std::make_unique<ChunkDeflater>(gzip_);
+  if (gzip_ > 0 && !viaHdf5) deflater_ = std::make_unique<ChunkDeflater>(gzip_);
   group_ = ensureGroup(file, kVisionGroup);
   left_ = create(group_, "l_img", H5::PredType::NATIVE_UINT8, 3);
   right_ = create(group_, "r_img", H5::PredType::NATIVE_UINT8, 3);

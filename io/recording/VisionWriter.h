@@ -22,8 +22,9 @@ namespace fivrs::recording {
 
 class VisionWriter {
  public:
-  // gzipLevel: libdeflate's level (1 fastest); 0 stores the frames uncompressed.
-  VisionWriter(H5::H5File& file, int width, int height, int gzipLevel = 1);
+  // gzipLevel: libdeflate's level (1 fastest); 0 stores the frames uncompressed. viaHdf5: let
+  // HDF5's own filters (zlib) compress instead, the peer of the benchmark.
+  VisionWriter(H5::H5File& file, int width, int height, int gzipLevel = 1, bool viaHdf5 = false);
   ~VisionWriter();
   VisionWriter(const VisionWriter&) = delete;
   VisionWriter& operator=(const VisionWriter&) = delete;

@@ -10,6 +10,7 @@ fivrs_add_test(test_cli_drill
   LIBS fivrs_vtk fivrs_io fivrs_sim fivrs_io_replay nlohmann_json::nlohmann_json GUI)
 target_include_directories(test_cli_drill PRIVATE ${FIVRS_SOURCE_DIR}/app/cli)
 fivrs_add_test(test_metrics_dock SOURCES test_metrics_dock.cpp LIBS fivrs_app GUI)
+fivrs_add_test(test_run_responsively SOURCES test_run_responsively.cpp LIBS fivrs_app GUI)
 # Replay: the incremental carving against removedMaskAt, headless; the Recordings dock under Xvfb.
 fivrs_add_test(test_replay_model SOURCES test_replay_model.cpp LIBS fivrs_app)
 fivrs_add_test(test_recordings_dock SOURCES test_recordings_dock.cpp LIBS fivrs_app GUI)
