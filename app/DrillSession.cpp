@@ -43,6 +43,10 @@ bool DrillSession::start(QString* error) {
     if (error) *error = tr("Open a data set with a segmentation first (File > Open, or the demo anatomy).");
     return false;
   }
+  if (const QString why = refusal_ ? refusal_(*dataset) : QString(); !why.isEmpty()) {
+    if (error) *error = why;
+    return false;
+  }
   try {
     sim_ = std::make_unique<sim::DrillSimulation>(*dataset, params_);
   } catch (const std::invalid_argument& e) {

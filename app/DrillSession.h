@@ -45,6 +45,10 @@ class DrillSession : public QObject {
   // has nothing to drill (no segmentation). The drill starts off.
   bool start(QString* error);
   void stop();
+  // Says why a data set must not be drilled ("" when it may), asked by start(): a replay's data
+  // set carries the replay's occupancy, which drilling would take over.
+  using DrillRefusal = std::function<QString(const Dataset&)>;
+  void setDrillRefusal(DrillRefusal refusal) { refusal_ = std::move(refusal); }
   bool active() const { return thread_ != nullptr; }
   std::shared_ptr<Dataset> dataset() const { return dataset_; }
 
@@ -119,6 +123,7 @@ class DrillSession : public QObject {
 
   Document* document_;
   std::shared_ptr<Dataset> dataset_;
+  DrillRefusal refusal_;
   std::unique_ptr<sim::DrillSimulation> sim_;
   std::unique_ptr<sim::SimulationThread> thread_;
   std::shared_ptr<sim::SimulationChannel> channel_;

@@ -17,6 +17,7 @@
 #include "DrillSoundPlayer.h"
 #include "MetricsDock.h"
 #include "RecordingsDock.h"
+#include "ReplayModel.h"
 #include "RunResponsively.h"
 #include "SessionDock.h"
 #include "SessionSupervisor.h"
@@ -99,6 +100,11 @@ MainWindow::DrillingPanels MainWindow::buildDrilling() {
   });
   // Replays carve a copy of the anatomy in the same views; the warning goes where the live one does.
   recordings_ = new RecordingsDock(document_.get(), view3D_, this);
+  drillSession_->setDrillRefusal([this](const Dataset& d) {
+    if (recordings_->model()->dataset().get() != &d) return QString();
+    return tr("'%1' is a replay of a recording: drilling it would take over the replay. Select the anatomy "
+              "itself in the Data panel (or open it) to drill it.").arg(QString::fromStdString(d.name));
+  });
   connect(recordings_, &RecordingsDock::statusMessage, this, [this](const QString& t) { statusBar()->showMessage(t, 5000); });
   connect(recordings_, &RecordingsDock::warningChanged, this, [this](const QString& t) {
     for (SliceView* v : slices_) v->setOverlayText(t);

@@ -14,6 +14,7 @@
 
 #include "ReplayFixtures.h"
 #include "app/ForcePlot.h"
+#include "app/DrillSession.h"
 #include "app/MainWindow.h"
 #include "app/RecordingsDock.h"
 #include "app/ReplayModel.h"
@@ -230,6 +231,19 @@ class TestRecordingsDock : public QObject {
     QCOMPARE(w.dock->model()->dataset()->image, lonelyAnatomy_->image);
     w.dock->model()->setTime(4.5);
     QVERIFY(!lonelyAnatomy_->occupancy);  // the open anatomy itself is never carved
+
+    // Drilling the replay would take over its occupancy: refused, and says what to do; the
+    // anatomy itself can be drilled.
+    const auto replayed = w.dock->model()->dataset()->occupancy;
+    w.window.document()->setActiveIndex(1);
+    QCOMPARE(w.window.document()->activeDataset(), w.dock->model()->dataset());
+    QString error;
+    QVERIFY(!w.window.drillSession()->start(&error));
+    QVERIFY2(error.contains("replay") && error.contains("Data panel"), qPrintable(error));
+    QCOMPARE(w.dock->model()->dataset()->occupancy, replayed);
+    w.window.document()->setActiveIndex(0);
+    QVERIFY2(w.window.drillSession()->start(&error), qPrintable(error));
+    w.window.drillSession()->stop();
   }
 
   void badInputIsOneClearMessage() {

@@ -1,7 +1,7 @@
 // Measurements behind io/recording's choices (not a test; results in io/recording/README.md):
 //   recording_probe compression [SECONDS]
 //       writes SECONDS (default 30) of a synthetic 1 kHz session (6000 removals/s) with each
-//       chunk/deflate/shuffle layout, flushing every 0.5 s like the recorder, and prints the
+//       chunk/deflate/shuffle layout, committing every 0.2 s like the recorder, and prints the
 //       writer's time per simulated second and the bytes per simulated second
 //   recording_probe kill swmr|flush N [REMOVALS_PER_BURST]
 //       N times: records in real time in a child (a burst every 50 ms, 300 removals by default),
@@ -54,7 +54,7 @@ Result writeOnce(const rectest::SyntheticSession& s, const recording::StorageLay
       for (std::size_t q = s.eventStart[n]; q < s.eventStart[n + 1]; ++q)
         f.addEvent(s.events[q].time, sim::simEventKindName(s.events[q].kind), "", s.events[q].value);
       f.add(s.states[n]);
-      if (n % 500 == 499) f.commit();
+      if (n % 200 == 199) f.commit();  // every 0.2 s, as the recorder commits
     }
     f.close();
   }
@@ -74,7 +74,7 @@ int compression(double seconds) {
   // ijk, label, layer, time, event_index.
   const double rawPerSecond =
       (static_cast<double>(s.states.size()) * (8 * (8 + 8 + 7)) + static_cast<double>(s.removals.size()) * 36) / seconds;
-  std::printf("synthetic: %.0f states/s, %.0f removals/s, raw %.0f kB/s; flush every 0.5 s\n", s.states.size() / seconds,
+  std::printf("synthetic: %.0f states/s, %.0f removals/s, raw %.0f kB/s; commit every 0.2 s\n", s.states.size() / seconds,
               s.removals.size() / seconds, rawPerSecond / 1000);
   std::printf("%-34s %12s %12s %8s\n", "layout (pose/voxel chunk rows)", "write ms/s", "kB/s", "ratio");
   struct Config {
