@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "Benchmark.h"
+#include "core/CameraFrame.h"
 #include "io/recording/Hdf5Util.h"
 #include "io/recording/SessionReader.h"
 #include "io/recording/SessionRecorder.h"
@@ -129,6 +130,8 @@ struct FrameCost {
   double cpuMs = 0, mb = 0;
 };
 FrameCost frameCost(int level, bool viaHdf5 = false);
+// The same for other frames (bench_cameras: frames the recording cameras rendered).
+FrameCost frameCostOf(std::vector<CameraFrame> frames, int level, bool viaHdf5 = false);
 // Bytes of `frames` written frames in the peer layout: each image raw, in one gzip-6 stream (the
 // frames cycle through the distinct ones, each compressed once).
 double gzip6FrameBytes(int frames);

@@ -121,9 +121,10 @@ std::vector<Frame>& frames() {
 // mode like a batch file, flushed every 0.5 s of wall time.
 class VisionFile {
  public:
-  explicit VisionFile(const std::string& path, int gzipLevel = 1, bool viaHdf5 = false)
+  explicit VisionFile(const std::string& path, int gzipLevel = 1, bool viaHdf5 = false, int width = kW,
+                      int height = kH)
       : file_(path, H5F_ACC_EXCL, H5::FileCreatPropList::DEFAULT, recording::fileAccess(true)),
-        writer_(file_, kW, kH, gzipLevel, viaHdf5) {
+        writer_(file_, width, height, gzipLevel, viaHdf5) {
     if (H5Fstart_swmr_write(file_.getId()) < 0) throw std::runtime_error("H5Fstart_swmr_write failed");
   }
   void write(double time, Frame& f) {
@@ -183,15 +184,15 @@ VisionResult writeVision(const std::string& path, double rateHz, double duration
 // What a frame costs with another compression: the distinct frames written back to back (not
 // paced) by the same writer; CPU ms and bytes per frame.
 
-FrameCost frameCost(int level, bool viaHdf5) {
+FrameCost frameCostOf(std::vector<CameraFrame> all, int level, bool viaHdf5) {
   QTemporaryDir dir;
-  auto& all = frames();
   const std::string path = dir.filePath("f.h5").toStdString();
   FrameCost res;
+  if (all.empty()) return res;
   const double cpu0 = threadCpu();
   try {
     recording::QuietHdf5Errors quiet;
-    VisionFile w(path, level, viaHdf5);
+    VisionFile w(path, level, viaHdf5, all.front().width, all.front().height);
     for (std::size_t n = 0; n < all.size(); ++n) w.write(double(n), all[n]);
     w.close();
   } catch (const std::exception&) {
@@ -203,6 +204,7 @@ FrameCost frameCost(int level, bool viaHdf5) {
   return res;
 }
 
+FrameCost frameCost(int level, bool viaHdf5) { return frameCostOf(frames(), level, viaHdf5); }
 
 double gzip6FrameBytes(int count) {
   static const std::vector<double> perFrame = [] {

@@ -13,6 +13,10 @@
 //                                       measured together
 //   camera_capture_vs_view_frame_ratio  camera_capture_ms / one 640x480 frame of the same scene
 //                                       and camera through OffscreenRenderer (the peer, same run)
+//   record_camera_cpu_share_10hz_rendered  the recorder's camera writer (io/recording/VisionWriter)
+//                                       on frames these cameras rendered of the demo: CPU per
+//                                       frame x 10 Hz, one core = 1 (record_cpu_share_10hz has
+//                                       the synthetic, full-field frames), vs HDF5's zlib filters
 #include <QElapsedTimer>
 
 #include <algorithm>
@@ -25,6 +29,7 @@
 #include <vtkRenderer.h>
 
 #include "Benchmark.h"
+#include "RecordBench.h"
 #include "io/DataSource.h"
 #include "vtk_ext/OffscreenRenderer.h"
 #include "vtk_ext/RecordingCameras.h"
@@ -51,6 +56,7 @@ double timedMs(const std::function<void()>& work) {
 struct CameraCosts {
   double capture = 0, stereo = 0, segDepth = 0, view = 0;
   int width = 0, height = 0;
+  std::vector<CameraFrame> frames;  // full captures, the head camera turned 3 degrees apart
   QString anatomy, renderer;
   std::string error;
 };
@@ -118,6 +124,10 @@ const CameraCosts& cameraCosts() {
   res.stereo = median(ms[1]);
   res.segDepth = median(ms[2]);
   res.view = median(ms[3]);
+  for (int n = 0; n < 6; ++n) {
+    head->Azimuth(3.0);
+    res.frames.push_back(capture.capture(head, 0.1 * n));
+  }
   cache = res;
   return *cache;
 }
@@ -169,7 +179,43 @@ Figure captureVsViewRatio() {
   return f;
 }
 
+Figure renderedFramesCpuShare() {
+  Figure f{std::nullopt, "core", "lower", ""};
+  if (!haveDisplay(&f)) return f;
+  const CameraCosts& c = cameraCosts();
+  if (!c.error.empty() || c.frames.empty()) {
+    f.note = "not measured: " + QString::fromStdString(c.error.empty() ? "no frames captured" : c.error);
+    return f;
+  }
+  const record::FrameCost ours = record::frameCostOf(c.frames, 1), zlib = record::frameCostOf(c.frames, 1, true),
+                          raw = record::frameCostOf(c.frames, 0);
+  if (ours.cpuMs <= 0) {
+    f.note = "not measured: the frames could not be written";
+    return f;
+  }
+  f.value = ours.cpuMs * 10.0 / 1000.0;
+  f.note = QString("CPU of the recorder's camera writer (VisionWriter: shuffle + deflate chunks by libdeflate level 1, "
+                   "H5Dwrite_chunk) per frame x 10 Hz, on %1 full captures (stereo pair, segmentation, depth at "
+                   "%2x%3) that RecordingCameras rendered of the %4, the head camera turned 3 degrees between them, "
+                   "written back to back: %5 ms and %6 MB per frame; the peer, HDF5's own shuffle + deflate 1 (zlib) "
+                   "filters, %7 ms and %8 MB (CPU ratio %9); uncompressed %10 ms, %11 MB. Add record_cpu_share_10hz's physics share (~0.02) for a "
+                   "whole session. Goal <= 0.10 at 10 Hz.")
+               .arg(c.frames.size())
+               .arg(c.width)
+               .arg(c.height)
+               .arg(c.anatomy)
+               .arg(ours.cpuMs, 0, 'f', 2)
+               .arg(ours.mb, 0, 'f', 3)
+               .arg(zlib.cpuMs, 0, 'f', 2)
+               .arg(zlib.mb, 0, 'f', 3)
+               .arg(ours.cpuMs / std::max(zlib.cpuMs, 1e-6), 0, 'f', 2)
+               .arg(raw.cpuMs, 0, 'f', 2)
+               .arg(raw.mb, 0, 'f', 3);
+  return f;
+}
+
 const Register r1("camera_capture_ms", captureMs);
+const Register r5("record_camera_cpu_share_10hz_rendered", renderedFramesCpuShare);
 const Register r2("camera_stereo_pair_ms", stereoPairMs);
 const Register r3("camera_segmentation_depth_ms", segmentationDepthMs);
 const Register r4("camera_capture_vs_view_frame_ratio", captureVsViewRatio);

@@ -349,7 +349,7 @@ Figure sizeRatioWithCameras() {
 
 // ---------------------------------------------------------------------------------------------
 // 20 minutes: the capture 60 times, pushed 60 times faster than real time, with the recorder
-// flushing 60 times as often (every 0.5/60 s of wall time), so the files have the flushes (and the
+// flushing 60 times as often (every 0.2/60 s of wall time), so the files have the flushes (and the
 // partly filled chunks rewritten at each) of a real-time session.
 
 struct LongRun {
@@ -389,7 +389,7 @@ LongRun runLong() {
   recording::RecorderOptions ro;
   ro.folder = dir.filePath("session").toStdString();
   ro.sessionId = "bench20";
-  ro.flushSeconds = 0.5 / speed;
+  ro.flushSeconds = recording::RecorderOptions{}.flushSeconds / speed;
   ro.drainMilliseconds = 1;
   {
     recording::SessionRecorder recorder(ro, c.meta, channel);

@@ -20,9 +20,18 @@ ChunkDeflater::Chunk ChunkDeflater::compress(const void* data, std::size_t bytes
   if (elementSize > 1) {
     shuffled_.resize(bytes);
     const std::size_t n = bytes / elementSize;
-    for (std::size_t b = 0; b < elementSize; ++b) {
-      unsigned char* dst = shuffled_.data() + b * n;
-      for (std::size_t i = 0; i < n; ++i) dst[i] = in[i * elementSize + b];
+    unsigned char* out = shuffled_.data();
+    if (elementSize == 4) {  // depth images: one pass
+      for (std::size_t i = 0; i < n; ++i) {
+        const unsigned char* e = in + 4 * i;
+        out[i] = e[0];
+        out[n + i] = e[1];
+        out[2 * n + i] = e[2];
+        out[3 * n + i] = e[3];
+      }
+    } else {
+      for (std::size_t b = 0; b < elementSize; ++b)
+        for (std::size_t i = 0; i < n; ++i) out[b * n + i] = in[i * elementSize + b];
     }
     std::copy(in + n * elementSize, in + bytes, shuffled_.data() + n * elementSize);
     in = shuffled_.data();
