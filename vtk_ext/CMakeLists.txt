@@ -35,6 +35,7 @@ add_library(fivrs_vtk STATIC
   LensDistortion.cpp
   StereoRig.cpp
   HmdDistortionPass.cpp
+  ShadowMapPass.cpp
   ${FIVRS_SHADER_HEADER})
 target_include_directories(fivrs_vtk PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(fivrs_vtk PUBLIC fivrs_core ${VTK_LIBRARIES}

@@ -46,6 +46,14 @@ void IsoSurfaceShader::install(vtkVolume* volume) {
   s.setOutput(Output::Shaded);
 }
 
+std::array<double, 3> IsoSurfaceShader::keyLightEye() {
+  // Above and to the left of the viewer: it travels with the camera (what users expect of a
+  // headlight) but off its axis, so shadows show.
+  const double l[3] = {-0.50, 0.58, 0.58};
+  const double n = std::sqrt(l[0] * l[0] + l[1] * l[1] + l[2] * l[2]);
+  return {l[0] / n, l[1] / n, l[2] / n};
+}
+
 void IsoSurfaceShader::setOutput(Output output, double depthRangeMm) {
   vtkUniforms* u = uniforms(volume_);
   u->SetUniformi("fv_output", int(output));
@@ -79,11 +87,8 @@ void IsoSurfaceShader::setAppearance(const RenderSettings& s) {
   u->SetUniformi("fv_shadows", s.shadows ? 1 : 0);
   u->SetUniformf("fv_shadowSoftness", float(std::clamp(s.shadowSoftness, 0.0, 1.0)));
   u->SetUniformi("fv_lighting", s.lighting == Lighting::Matcap ? 1 : 0);
-  // Key light above and to the left of the viewer, in eye coordinates: it travels with the
-  // camera (what users expect of a headlight) but off its axis, so shadows show.
-  const double l[3] = {-0.50, 0.58, 0.58};
-  const double n = std::sqrt(l[0] * l[0] + l[1] * l[1] + l[2] * l[2]);
-  set3(u, "fv_lightDir", l[0] / n, l[1] / n, l[2] / n);
+  const std::array<double, 3> l = keyLightEye();
+  set3(u, "fv_lightDir", l[0], l[1], l[2]);
   const float material[4] = {0.22f, 0.72f, 0.25f, 24.0f};  // ambient, diffuse, specular, power
   u->SetUniform4f("fv_material", material);
 }

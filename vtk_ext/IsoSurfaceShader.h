@@ -35,6 +35,9 @@ class IsoSurfaceShader {
 
   // Adds the replacements to the volume's shader property (once per volume).
   static void install(vtkVolume* volume);
+  // The key light (the shadow caster), a unit vector in eye coordinates towards the light: above
+  // and to the left of the viewer, travelling with the camera.
+  static std::array<double, 3> keyLightEye();
 
   explicit IsoSurfaceShader(vtkVolume* volume) : volume_(volume) {}
 

@@ -44,6 +44,7 @@ OffscreenRenderer::OffscreenRenderer(int width, int height)
   window_->SetSize(width, height);
   window_->AddRenderer(renderer_);
   renderer_->AddVolume(scene_->volume());
+  renderer_->SetPass(scene_->shadowPass());
   VolumeScene::applyBackground(renderer_, scene_->settings().background);
   scene_->resetCamera(renderer_);
 }

@@ -24,6 +24,8 @@ const std::array<std::pair<const char*, SmoothingMethod>, 2> kMethods{{
     {"fivrs", SmoothingMethod::Fivrs}, {"fast", SmoothingMethod::Fast}}};
 const std::array<std::pair<const char*, Lighting>, 2> kLightings{{
     {"phong", Lighting::Phong}, {"matcap", Lighting::Matcap}}};
+const std::array<std::pair<const char*, ShadowMethod>, 2> kShadowMethods{{
+    {"map", ShadowMethod::Map}, {"raymarch", ShadowMethod::RayMarched}}};
 const std::array<std::pair<const char*, Background>, 4> kBackgrounds{{
     {"gradient", Background::Gradient}, {"black", Background::Black}, {"grey", Background::Grey},
     {"white", Background::White}}};
@@ -53,7 +55,8 @@ template <typename T> void read(const nlohmann::json& j, const char* key, T* v) 
 bool RenderSettings::operator==(const RenderSettings& o) const {
   return mode == o.mode && preset == o.preset && transfer == o.transfer &&
          smoothingMethod == o.smoothingMethod && smoothingN == o.smoothingN &&
-         shadows == o.shadows && shadowSoftness == o.shadowSoftness && lighting == o.lighting &&
+         shadows == o.shadows && shadowSoftness == o.shadowSoftness && shadowMethod == o.shadowMethod &&
+         lighting == o.lighting &&
          sampleDistance == o.sampleDistance && background == o.background &&
          cropEnabled == o.cropEnabled && crop == o.crop && ctOverlayOpacity == o.ctOverlayOpacity;
 }
@@ -65,12 +68,14 @@ int RenderSettings::effectiveSmoothingN() const {
 const char* toString(RenderMode m) { return nameOf(m, kModes); }
 const char* toString(SmoothingMethod m) { return nameOf(m, kMethods); }
 const char* toString(Lighting l) { return nameOf(l, kLightings); }
+const char* toString(ShadowMethod m) { return nameOf(m, kShadowMethods); }
 const char* toString(Background b) { return nameOf(b, kBackgrounds); }
 bool parseRenderMode(const std::string& s, RenderMode* out) { return parseName(s, kModes, out); }
 bool parseSmoothingMethod(const std::string& s, SmoothingMethod* out) {
   return parseName(s, kMethods, out);
 }
 bool parseLighting(const std::string& s, Lighting* out) { return parseName(s, kLightings, out); }
+bool parseShadowMethod(const std::string& s, ShadowMethod* out) { return parseName(s, kShadowMethods, out); }
 bool parseBackground(const std::string& s, Background* out) {
   return parseName(s, kBackgrounds, out);
 }
@@ -87,6 +92,7 @@ std::string toJson(const RenderSettings& s) {
   j["smoothing_n"] = s.smoothingN;
   j["shadows"] = s.shadows;
   j["shadow_softness"] = s.shadowSoftness;
+  j["shadow_method"] = toString(s.shadowMethod);
   j["lighting"] = toString(s.lighting);
   j["sample_distance_mm"] = s.sampleDistance;
   j["background"] = toString(s.background);
@@ -118,6 +124,9 @@ bool fromJson(const std::string& text, RenderSettings* out) {
   out->smoothingN = std::clamp(out->smoothingN, 0, kMaxSmoothingN);
   read(j, "shadows", &out->shadows);
   read(j, "shadow_softness", &out->shadowSoftness);
+  name.clear();
+  read(j, "shadow_method", &name);
+  parseShadowMethod(name, &out->shadowMethod);
   name.clear();
   read(j, "lighting", &name);
   parseLighting(name, &out->lighting);

@@ -20,6 +20,12 @@ enum class SmoothingMethod {
   Fast,   // central differences of a pre-blurred copy of the field (same normals, ~no frame cost)
 };
 
+// How the key light's shadow is found (RenderSettings::shadows on).
+enum class ShadowMethod {
+  Map,         // a shadow map rendered from the light each frame, soft by PCF (ShadowMapPass)
+  RayMarched,  // a ray towards the light from every shaded point, through the volume
+};
+
 enum class Lighting { Phong, Matcap };
 enum class Background { Gradient, Black, Grey, White };
 
@@ -41,6 +47,7 @@ struct RenderSettings {
   int smoothingN = 3;                     // 0 = off, 1..5
   bool shadows = true;
   double shadowSoftness = 0.5;            // 0 hard .. 1 very soft penumbra
+  ShadowMethod shadowMethod = ShadowMethod::Map;  // where no map can be made: ray-marched
   Lighting lighting = Lighting::Phong;
   double sampleDistance = 0.0;            // ray step in mm; <= 0: half the smallest spacing
   Background background = Background::Gradient;
@@ -61,10 +68,12 @@ constexpr int kMaxSmoothingN = 5;
 const char* toString(RenderMode m);
 const char* toString(SmoothingMethod m);
 const char* toString(Lighting l);
+const char* toString(ShadowMethod m);
 const char* toString(Background b);
 bool parseRenderMode(const std::string& s, RenderMode* out);
 bool parseSmoothingMethod(const std::string& s, SmoothingMethod* out);
 bool parseLighting(const std::string& s, Lighting* out);
+bool parseShadowMethod(const std::string& s, ShadowMethod* out);
 bool parseBackground(const std::string& s, Background* out);
 
 // JSON round trip. fromJson keeps the fields of *out that the text lacks or spells wrongly (an

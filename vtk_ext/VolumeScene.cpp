@@ -1,5 +1,7 @@
 #include "VolumeScene.h"
 
+#include "ShadowMapPass.h"
+
 #include <algorithm>
 
 #include <vtkCamera.h>
@@ -44,6 +46,9 @@ VolumeScene::VolumeScene()
   volume_->SetVisibility(0);
   volume_->PickableOff();
   IsoSurfaceShader::install(volume_);
+  auto pass = vtkSmartPointer<ShadowMapPass>::New();
+  pass->setScene(this);
+  shadowPass_ = pass;
   // Partial uploads need the GL context, which is current while the mapper renders.
   startTag_ = mapper_->AddObserver(vtkCommand::VolumeMapperRenderStartEvent, this, &VolumeScene::onRenderStart);
   endTag_ = mapper_->AddObserver(vtkCommand::VolumeMapperRenderEndEvent, this, &VolumeScene::onRenderEnd);
@@ -61,6 +66,7 @@ VolumeScene::~VolumeScene() {
 
 vtkVolume* VolumeScene::volume() const { return volume_; }
 vtkGPUVolumeRayCastMapper* VolumeScene::mapper() const { return mapper_; }
+vtkRenderPass* VolumeScene::shadowPass() const { return shadowPass_; }
 
 bool VolumeScene::hasLabels() const {
   return dataset_ && dataset_->hasSegments() && dataset_->segmentation->layerCount() > 0 &&

@@ -19,6 +19,7 @@
 #include "core/Dataset.h"
 
 class vtkGPUVolumeRayCastMapper;
+class vtkRenderPass;
 class vtkImageData;
 class vtkObject;
 class vtkPiecewiseFunction;
@@ -62,6 +63,9 @@ class VolumeScene {
 
   // The prop to add to a renderer; the same object for the scene's whole life.
   vtkVolume* volume() const;
+  // The render pass to give that renderer (vtkRenderer::SetPass): VTK's usual steps, with the
+  // shadow map rendered first when the settings ask for one (ShadowMapPass.h).
+  vtkRenderPass* shadowPass() const;
   vtkGPUVolumeRayCastMapper* mapper() const;
   // Ray step in mm actually used (settings' value, or half the smallest spacing).
   double sampleDistance() const;
@@ -99,6 +103,7 @@ class VolumeScene {
   vtkSmartPointer<vtkVolume> volume_;
   std::unique_ptr<PartialTextureUploader> uploader_;
   IsoSurfaceShader shader_;
+  vtkSmartPointer<vtkRenderPass> shadowPass_;
   unsigned long startTag_ = 0, endTag_ = 0;
 };
 

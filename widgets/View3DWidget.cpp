@@ -106,6 +106,7 @@ View3DWidget::View3DWidget(QWidget* parent)
   VolumeScene::applyBackground(renderer_, settings_.get().background);
   scene_->setSettings(settings_.get());
   renderer_->AddVolume(scene_->volume());
+  renderer_->SetPass(scene_->shadowPass());
   settings_.observe([this](const RenderSettings& s) { applySettings(s); });
 
   // The overlay shares the camera and clears only depth, so the crosshair is never hidden by

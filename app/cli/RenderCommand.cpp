@@ -16,6 +16,7 @@
 
 const char* const kRenderUsage =
     "  render PATH --out FILE.png [--size WxH] [--preset NAME] [--smoothing N] [--shadows on|off]\n"
+    "         [--shadow-method map|raymarch]\n"
     "         [--mode labels|labels-ct|dvr] [--smoothing-method fast|fivrs] [--lighting phong|matcap]\n"
     "         [--background gradient|black|grey|white] [--sample-distance MM]\n"
     "         [--crop I0,I1,J0,J1,K0,K1] [--azimuth DEG] [--elevation DEG] [--series UID]\n"
@@ -79,6 +80,8 @@ std::string parse(const std::vector<std::string>& args, Options* o) {
       } else if (a == "--shadows") {
         if (*v != "on" && *v != "off") return "--shadows takes on or off (got '" + *v + "')";
         s.shadows = *v == "on";
+      } else if (a == "--shadow-method") {
+        if (!fivrs::parseShadowMethod(*v, &s.shadowMethod)) return "--shadow-method takes map or raymarch (got '" + *v + "')";
       } else if (a == "--mode") {
         if (!fivrs::parseRenderMode(*v, &s.mode)) return "--mode takes labels, labels-ct or dvr (got '" + *v + "')";
         o->modeGiven = true;

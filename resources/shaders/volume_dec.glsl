@@ -223,6 +223,37 @@ float fv_toolShadow(vec3 pView) {
   return min(smoothstep(-penB, penB, db), smoothstep(-penS, penS, ds));
 }
 
+#ifdef FV_SHADOW_MAP
+// The shadow map of vtk_ext/ShadowMapPass (which defines FV_SHADOW_MAP and these uniforms): the
+// first surface's distance from the key light, 24 bits in r, g, b (1 = nothing in the way).
+float fv_mapDepth(vec2 uv) {
+  vec3 c = floor(texture(fv_shadowMap, uv).rgb * 255.0 + 0.5);
+  return dot(c, vec3(65536.0, 256.0, 1.0)) / 16777215.0;
+}
+
+// Percentage-closer filtering: the share of 5x5 map texels around the point's place in the map
+// that do not hold a surface nearer to the light than the point (less a bias).
+float fv_mapShadow(vec3 pView) {
+  vec4 s = fv_viewToShadow * vec4(pView, 1.0);
+  if (any(lessThan(s.xy, vec2(0.0))) || any(greaterThan(s.xy, vec2(1.0)))) return 1.0;
+  float depth = s.z - fv_shadowMapParams.z;
+  vec2 step = vec2(fv_shadowMapParams.x * fv_shadowMapParams.y);
+  float lit = 0.0;
+  for (int j = -2; j <= 2; ++j)
+    for (int i = -2; i <= 2; ++i) lit += depth <= fv_mapDepth(s.xy + vec2(float(i), float(j)) * step) ? 1.0 : 0.0;
+  return lit / 25.0;
+}
+#endif
+
+// The key light's shadow at a surface point: the shadow map where the pass made one, else a
+// ray towards the light through the volume; times the drill's analytic shadow.
+float fv_keyShadow(vec3 hit, vec3 outward, vec3 pView) {
+#ifdef FV_SHADOW_MAP
+  if (fv_shadowMapOn == 1) return fv_mapShadow(pView) * fv_toolShadow(pView);
+#endif
+  return fv_selfShadow(hit, outward) * fv_toolShadow(pView);
+}
+
 // Phong with a key light (the shadow caster) and a weak headlight fill, or a studio matcap
 // looked up by the eye-space normal (procedural: a clay sphere lit by the same key light).
 // Split as a + b * shadow: lighting is affine in the key light's shadow factor, which lets the
@@ -293,7 +324,7 @@ void fv_surface(vec3 hit, int sel, bool cap) {
   if (fv_shadows == 1) {
     vec3 outward = -grad * fv_cell;
     outward = length(outward) > 0.0 ? normalize(outward) : vec3(0.0);
-    shadow = fv_selfShadow(hit, outward) * fv_toolShadow(pView);
+    shadow = fv_keyShadow(hit, outward, pView);
   }
   fv_composite(fv_shade(c.rgb, nView, normalize(-pView), shadow), c.a);
 }

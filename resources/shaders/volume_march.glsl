@@ -165,11 +165,17 @@ void fv_marchDvr(vec3 p, vec3 d, int steps) {
     }
     p += d;
   }
+  if (fv_output != 0) {
+    // Flat outputs of DVR (the shadow map's depth): where the ray became half opaque.
+    g_fragColor = vec4(0.0);
+    if (split) fv_flatOutput(shadowAt, -1, false);
+    return;
+  }
   float shadow = 1.0;
   if (split && fv_shadows == 1) {
     vec3 outward = shadowNormal * fv_cell;
     outward = length(outward) > 0.0 ? normalize(outward) : vec3(0.0);
-    shadow = fv_selfShadow(shadowAt, outward) * fv_toolShadow((fv_texToView * vec4(shadowAt, 1.0)).xyz);
+    shadow = fv_keyShadow(shadowAt, outward, (fv_texToView * vec4(shadowAt, 1.0)).xyz);
   }
   g_fragColor = vec4(accA + accB * shadow, alpha);
 }
