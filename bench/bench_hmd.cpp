@@ -133,9 +133,10 @@ const DemoFrames& demoFrames() {
   hmd.renderer()->GetActiveCamera()->DeepCopy(window.renderer()->GetActiveCamera());
   vtkNew<HmdDistortionPass> pass;
   pass->setProfile(p);
+  pass->setDelegate(hmd.scene().shadowPass());  // as the session's view: a shadow map per eye
   hmd.renderer()->SetPass(pass);
   const auto [a, b] = interleaved(hmd, window, 5);
-  hmd.renderer()->SetPass(nullptr);
+  hmd.renderer()->SetPass(hmd.scene().shadowPass());
   res.hmd = a;
   res.window = b;
   cache = res;

@@ -27,7 +27,12 @@ namespace fivrs {
 
 vtkStandardNewMacro(HmdDistortionPass);
 
-HmdDistortionPass::HmdDistortionPass() = default;
+HmdDistortionPass::HmdDistortionPass() : delegate_(vtkSmartPointer<vtkRenderStepsPass>::New()) {}
+
+void HmdDistortionPass::setDelegate(vtkRenderPass* delegate) {
+  if (delegate) delegate_ = delegate;
+  else delegate_ = vtkSmartPointer<vtkRenderStepsPass>::New();
+}
 
 HmdDistortionPass::~HmdDistortionPass() {
   // Normally released with the window (ReleaseGraphicsResources); these only drop references.

@@ -16,6 +16,7 @@
 #include <string>
 
 #include <vtkNew.h>
+#include <vtkSmartPointer.h>
 #include <vtkRenderPass.h>
 
 #include "HeadsetProfile.h"
@@ -58,6 +59,9 @@ class HmdDistortionPass : public vtkRenderPass {
   // The eye cameras of the last frame (0 left, 1 right).
   vtkCamera* eyeCamera(int eye) const;
 
+  // What renders each eye image (null: VTK's own steps).
+  void setDelegate(vtkRenderPass* delegate);
+
  protected:
   HmdDistortionPass();
   ~HmdDistortionPass() override;
@@ -77,7 +81,9 @@ class HmdDistortionPass : public vtkRenderPass {
   void releaseTargets(vtkWindow* w);
 
   HeadsetProfile profile_;
-  vtkNew<vtkRenderStepsPass> delegate_;  // camera, lights, opaque, translucent, volumes, overlay
+  // Renders each eye: camera, lights, opaque, translucent, volumes, overlay (vtkRenderStepsPass
+  // unless setDelegate gave another, e.g. the scene's ShadowMapPass).
+  vtkSmartPointer<vtkRenderPass> delegate_;
   vtkNew<vtkCamera> eyeCameras_[2];
   vtkOpenGLFramebufferObject* targets_[2] = {nullptr, nullptr};
   int targetSize_[2] = {0, 0};

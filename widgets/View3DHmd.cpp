@@ -26,6 +26,9 @@ void View3DHmd::enable(const HeadsetProfile& profile) {
   const bool entering = !profile_;
   profile_ = profile;
   if (!entering) return;
+  // Each eye is rendered through the desktop's pass (the scene's shadow map, made per eye).
+  desktopPass_ = main_->GetPass();
+  pass_->setDelegate(desktopPass_);
   main_->SetPass(pass_);
   overlay_->SetDraw(0);
   marker_->SetEnabled(0);
@@ -47,7 +50,8 @@ void View3DHmd::disable() {
   // it too, so that also happens with the context current. Never shown: no context, nothing to free.
   const bool haveContext = bridge_->context() != nullptr;
   if (haveContext) bridge_->makeCurrent();
-  main_->SetPass(nullptr);
+  main_->SetPass(desktopPass_);
+  desktopPass_ = nullptr;
   if (haveContext) {
     pass_->ReleaseGraphicsResources(bridge_->renderWindow());
     bridge_->doneCurrent();

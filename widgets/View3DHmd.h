@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include <vtkRenderPass.h>
 #include <vtkSmartPointer.h>
 
 #include "vtk_ext/HeadsetProfile.h"
@@ -44,6 +45,7 @@ class View3DHmd {
   vtkOrientationMarkerWidget* marker_;
   vtkTextActor* text_;
   vtkSmartPointer<HmdDistortionPass> pass_;
+  vtkSmartPointer<vtkRenderPass> desktopPass_;  // the renderer's pass before (the shadow map's)
   std::optional<HeadsetProfile> profile_;
   double textPosition_[2] = {0.5, 0.97};
 };

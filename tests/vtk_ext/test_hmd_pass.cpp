@@ -286,9 +286,10 @@ class TestHmdPass : public QObject {
     hmd.renderer()->GetActiveCamera()->DeepCopy(mono.renderer()->GetActiveCamera());
     vtkNew<HmdDistortionPass> pass;
     pass->setProfile(p);
+    pass->setDelegate(hmd.scene().shadowPass());  // as View3DHmd does: the eyes get the shadow map too
     hmd.renderer()->SetPass(pass);
     const QImage frame = toQImage(hmd.grab());
-    hmd.renderer()->SetPass(nullptr);
+    hmd.renderer()->SetPass(hmd.scene().shadowPass());
     keep(plain, "volume_mono");
     keep(frame, "volume_hmd");
     QVERIFY2(pass->lastError().empty(), pass->lastError().c_str());
