@@ -188,8 +188,14 @@ RenderingPanel::RenderingPanel(View3DWidget* view, QWidget* parent) : QWidget(pa
   softness_ = new QSlider(Qt::Horizontal);
   softness_->setRange(0, 100);
   softness_->setToolTip(tr("Shadow softness (penumbra width)"));
+  shadowMethod_ = new QComboBox;
+  shadowMethod_->addItem(tr("Shadow map (PCF)"), int(ShadowMethod::Map));
+  shadowMethod_->addItem(tr("Ray-marched"), int(ShadowMethod::RayMarched));
+  shadowMethod_->setToolTip(tr("Shadow map: rendered from the light each frame, softened by percentage-closer "
+                               "filtering. Ray-marched: a ray towards the light from every lit point"));
   auto* shadowRow = new QHBoxLayout;
   shadowRow->addWidget(shadows_);
+  shadowRow->addWidget(shadowMethod_);
   shadowRow->addWidget(softness_, 1);
   form->addRow(tr("Light"), shadowRow);
   lighting_ = new QComboBox;
@@ -247,6 +253,7 @@ RenderingPanel::RenderingPanel(View3DWidget* view, QWidget* parent) : QWidget(pa
   });
   comboEdit(smoothingMethod_, [](RenderSettings& s, const QVariant& v) { s.smoothingMethod = SmoothingMethod(v.toInt()); });
   comboEdit(lighting_, [](RenderSettings& s, const QVariant& v) { s.lighting = Lighting(v.toInt()); });
+  comboEdit(shadowMethod_, [](RenderSettings& s, const QVariant& v) { s.shadowMethod = ShadowMethod(v.toInt()); });
   comboEdit(background_, [](RenderSettings& s, const QVariant& v) { s.background = Background(v.toInt()); });
   connect(transfer_, &TransferFunctionEditor::pointsChanged, this,
           [this](const std::vector<TransferPoint>& p) { edit([&](RenderSettings& s) { s.transfer = p; }); });
@@ -315,6 +322,7 @@ void RenderingPanel::showSettings(const RenderSettings& s) {
   smoothingN_->setValue(s.smoothingN);
   shadows_->setChecked(s.shadows);
   softness_->setValue(int(std::lround(s.shadowSoftness * 100)));
+  select(shadowMethod_, int(s.shadowMethod));
   select(lighting_, int(s.lighting));
   sampleDistance_->setValue(std::max(0.0, s.sampleDistance));
   select(background_, int(s.background));
@@ -328,6 +336,7 @@ void RenderingPanel::showSettings(const RenderSettings& s) {
   transfer_->setEnabled(dvrish);
   overlay_->setEnabled(s.mode == RenderMode::LabelsOverCt);
   softness_->setEnabled(s.shadows);
+  shadowMethod_->setEnabled(s.shadows);
 }
 
 }  // namespace fivrs

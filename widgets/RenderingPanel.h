@@ -74,6 +74,7 @@ class RenderingPanel : public QWidget {
   QSpinBox* smoothingN_ = nullptr;
   QCheckBox* shadows_ = nullptr;
   QSlider* softness_ = nullptr;
+  QComboBox* shadowMethod_ = nullptr;
   QComboBox* lighting_ = nullptr;
   QDoubleSpinBox* sampleDistance_ = nullptr;
   QComboBox* background_ = nullptr;
