@@ -1,5 +1,5 @@
 # fivrs-bench: speed and memory figures (never asserted in tests).
-add_executable(fivrs-bench main.cpp Benchmark.h bench_startup.cpp bench_slice.cpp bench_render.cpp
+add_executable(fivrs-bench main.cpp Benchmark.h bench_startup.cpp bench_slice.cpp bench_render.cpp bench_shadows.cpp RenderBench.h
   bench_import.cpp bench_drill.cpp bench_record.cpp RecordBench.h RecordCapture.cpp RecordCamera.cpp
   bench_hmd.cpp bench_cameras.cpp)
 find_package(ZLIB REQUIRED)

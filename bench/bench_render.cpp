@@ -15,11 +15,34 @@
 #include <map>
 
 #include "Benchmark.h"
+#include "RenderBench.h"
 #include "io/DataSource.h"
 #include "io/DemoTemporalBone.h"
 #include "vtk_ext/OffscreenRenderer.h"
 
 namespace fivrs::bench {
+
+// The real FIVRS anatomy when it is there, else the demo at a similar size.
+std::shared_ptr<const Dataset> realAnatomyOrDemo(QString* name) {
+  // ../shared/data beside the project: the build puts this binary in <project>/<build>/bin.
+  QStringList roots{qEnvironmentVariable("FIVRS_SHARED_DATA_DIR")};
+  const QDir bin(QCoreApplication::applicationDirPath());
+  roots << bin.absoluteFilePath("../../../shared/data") << bin.absoluteFilePath("../../shared/data");
+  QString adf;
+  for (const QString& root : roots)
+    if (!root.isEmpty() && QFileInfo::exists(root + "/fivrs-ear3-171/ADF/volume_171.yaml"))
+      adf = root + "/fivrs-ear3-171/ADF/volume_171.yaml";
+  if (!adf.isEmpty()) {
+    const LoadResult r = loadDataSource(adf.toStdString());
+    if (r.ok()) {
+      *name = "the FIVRS ear3 anatomy (171x171x169 labels)";
+      return r.datasets.front();
+    }
+  }
+  *name = "the demo temporal bone at 0.25 mm (160^3; ear3 file not found)";
+  return makeDemoTemporalBone({0.25});
+}
+
 namespace {
 
 constexpr int kViewport = 512;
@@ -81,27 +104,6 @@ Figure frameFigure(int n, bool dvr) {
   return f;
 }
 
-// The real FIVRS anatomy when it is there, else the demo at a similar size.
-std::shared_ptr<const Dataset> smoothingDataset(QString* name) {
-  // ../shared/data beside the project: the build puts this binary in <project>/<build>/bin.
-  QStringList roots{qEnvironmentVariable("FIVRS_SHARED_DATA_DIR")};
-  const QDir bin(QCoreApplication::applicationDirPath());
-  roots << bin.absoluteFilePath("../../../shared/data") << bin.absoluteFilePath("../../shared/data");
-  QString adf;
-  for (const QString& root : roots)
-    if (!root.isEmpty() && QFileInfo::exists(root + "/fivrs-ear3-171/ADF/volume_171.yaml"))
-      adf = root + "/fivrs-ear3-171/ADF/volume_171.yaml";
-  if (!adf.isEmpty()) {
-    const LoadResult r = loadDataSource(adf.toStdString());
-    if (r.ok()) {
-      *name = "the FIVRS ear3 anatomy (171x171x169 labels)";
-      return r.datasets.front();
-    }
-  }
-  *name = "the demo temporal bone at 0.25 mm (160^3; ear3 file not found)";
-  return makeDemoTemporalBone({0.25});
-}
-
 struct SmoothingResult {
   double off = 0, fast = 0, fivrs = 0, fastRatio = 0, fivrsRatio = 0, fastMinRatio = 0, fivrsMinRatio = 0;
   QString dataset;
@@ -111,7 +113,7 @@ const SmoothingResult& smoothingTimes() {
   static std::optional<SmoothingResult> cache;
   if (cache) return *cache;
   SmoothingResult res;
-  const auto dataset = smoothingDataset(&res.dataset);
+  const auto dataset = realAnatomyOrDemo(&res.dataset);
   // One renderer per variant, so switching never repacks or re-uploads inside a timed frame;
   // frames interleave so that machine load hits all three alike.
   RenderSettings s;

@@ -47,7 +47,9 @@ struct RenderSettings {
   int smoothingN = 3;                     // 0 = off, 1..5
   bool shadows = true;
   double shadowSoftness = 0.5;            // 0 hard .. 1 very soft penumbra
-  ShadowMethod shadowMethod = ShadowMethod::Map;  // where no map can be made: ray-marched
+  // Ray-marched by default: on llvmpipe it costs 1.1 frames where the map costs 1.6 (fivrs-bench
+  // shadow_*_frame_ratio); both look alike. Where no map can be made, ray-marched.
+  ShadowMethod shadowMethod = ShadowMethod::RayMarched;
   Lighting lighting = Lighting::Phong;
   double sampleDistance = 0.0;            // ray step in mm; <= 0: half the smallest spacing
   Background background = Background::Gradient;

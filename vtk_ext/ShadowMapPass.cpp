@@ -150,7 +150,7 @@ bool ShadowMapPass::renderMap(const vtkRenderState* s, vtkOpenGLRenderWindow* wi
   vtkRenderer* ren = s->GetRenderer();
   int w = 0, h = 0, x = 0, y = 0;
   ren->GetTiledSizeAndOrigin(&w, &h, &x, &y);
-  const int size = std::min({kMaxMapSize, w, h});
+  const int size = mapSizeFor(w, h);
   const int* windowSize = window->GetActualSize();
   if (size < 32 || windowSize[0] < size || windowSize[1] < size || !ensureTargets(window, size)) return false;
   double viewport[4];

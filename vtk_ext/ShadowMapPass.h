@@ -14,14 +14,16 @@
 // light matrix. Off (shadows off, RenderSettings::shadowMethod RayMarched, picking), it renders
 // the delegate alone and the shader's ray-marched shadows apply; so do renders through another
 // pass (the HMD's), where no map is bound.
+#include <vtkCamera.h>
 #include <vtkOpenGLRenderPass.h>
 #include <vtkSmartPointer.h>
 #include <vtkVolume.h>
 #include <vtkWeakPointer.h>
 
+#include <algorithm>
 #include <array>
 
-class vtkCamera;
+
 class vtkMatrix4x4;
 class vtkOpenGLFramebufferObject;
 class vtkOpenGLRenderWindow;
@@ -52,8 +54,11 @@ class ShadowMapPass : public vtkOpenGLRenderPass {
   int mapSize() const { return mapReady_ || lastMapSize_ ? lastMapSize_ : 0; }
   vtkCamera* lightCamera() const { return lightCamera_; }
   vtkTextureObject* mapTexture() const;
-  // Largest map side; the map is also never larger than the renderer (it renders at its origin).
-  static constexpr int kMaxMapSize = 1024;
+  // The map's side for a renderer of w x h pixels: half its smaller side (the PCF kernel blurs
+  // finer detail away, and the map is a whole ray cast of its own: at 512x512 on llvmpipe a
+  // full-size map cost 2.7 frames), within 64..1024; never larger than the renderer (it renders at
+  // its origin).
+  static int mapSizeFor(int w, int h) { return std::clamp(std::min(w, h) / 2, std::min({64, w, h}), 1024); }
 
  protected:
   ShadowMapPass();

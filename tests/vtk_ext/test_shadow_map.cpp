@@ -98,7 +98,9 @@ class TestShadowMap : public QObject {
 
   void aMapIsMadeExactlyWhenAsked() {
     show(look(true, ShadowMethod::Map));
-    QCOMPARE(pass()->mapSize(), kSize);  // the renderer's size, at most kMaxMapSize
+    QCOMPARE(pass()->mapSize(), kSize / 2);  // half the renderer's side
+    QCOMPARE(ShadowMapPass::mapSizeFor(4000, 3000), 1024);
+    QCOMPARE(ShadowMapPass::mapSizeFor(100, 40), 40);
     QVERIFY(pass()->lightCamera()->GetParallelProjection());
     show(look(true, ShadowMethod::RayMarched));
     QCOMPARE(pass()->mapSize(), 0);

@@ -579,15 +579,15 @@ class TestView3D : public QObject {
     QVERIFY(shadows && !shadows->isChecked());
     shadows->click();
     QVERIFY(view_->renderSettings().get().shadows);
-    // The shadow method: the map by default, the ray-marched one on demand.
+    // The shadow method: ray-marched by default, the shadow map on demand.
     QComboBox* method = nullptr;
     for (QComboBox* c : panel.findChildren<QComboBox*>())
       if (c->findData(int(ShadowMethod::RayMarched)) >= 0 && c->count() == 2 && c->itemText(0).contains("map")) method = c;
     QVERIFY(method);
-    QCOMPARE(method->currentData().toInt(), int(ShadowMethod::Map));
-    method->setCurrentIndex(method->findData(int(ShadowMethod::RayMarched)));
+    QCOMPARE(method->currentData().toInt(), int(ShadowMethod::RayMarched));
+    method->setCurrentIndex(method->findData(int(ShadowMethod::Map)));
     emit method->activated(method->currentIndex());
-    QCOMPARE(view_->renderSettings().get().shadowMethod, ShadowMethod::RayMarched);
+    QCOMPARE(view_->renderSettings().get().shadowMethod, ShadowMethod::Map);
     // The transfer-function editor: a click adds a point, which makes the preset "edited".
     auto* tf = panel.findChild<TransferFunctionEditor*>();
     QVERIFY(tf);
