@@ -36,6 +36,7 @@ add_library(fivrs_vtk STATIC
   StereoRig.cpp
   HmdDistortionPass.cpp
   ShadowMapPass.cpp
+  Lightmap.cpp
   ${FIVRS_SHADER_HEADER})
 target_include_directories(fivrs_vtk PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(fivrs_vtk PUBLIC fivrs_core ${VTK_LIBRARIES}

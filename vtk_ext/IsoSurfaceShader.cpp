@@ -8,6 +8,7 @@
 #include <vtkVolume.h>
 
 #include "CtPresets.h"
+#include "Lightmap.h"
 #include "vtk_ext/ShaderSources.h"
 
 namespace fivrs {
@@ -86,7 +87,12 @@ void IsoSurfaceShader::setAppearance(const RenderSettings& s) {
   u->SetUniformi("fv_smoothMethod", s.smoothingMethod == SmoothingMethod::Fast ? 1 : 0);
   u->SetUniformi("fv_shadows", s.shadows ? 1 : 0);
   u->SetUniformf("fv_shadowSoftness", float(std::clamp(s.shadowSoftness, 0.0, 1.0)));
-  u->SetUniformi("fv_lighting", s.lighting == Lighting::Matcap ? 1 : 0);
+  u->SetUniformi("fv_lighting", int(s.lighting));
+  float sh[9][3];
+  const auto& coefficients = Lightmap::irradianceSh();
+  for (int k = 0; k < 9; ++k)
+    for (int c = 0; c < 3; ++c) sh[k][c] = float(coefficients[k][c]);
+  u->SetUniform3fv("fv_lightmapSh", 9, sh);
   const std::array<double, 3> l = keyLightEye();
   set3(u, "fv_lightDir", l[0], l[1], l[2]);
   const float material[4] = {0.22f, 0.72f, 0.25f, 24.0f};  // ambient, diffuse, specular, power

@@ -22,8 +22,8 @@ const std::array<std::pair<const char*, RenderMode>, 3> kModes{{
     {"labels", RenderMode::Labels}, {"labels-ct", RenderMode::LabelsOverCt}, {"dvr", RenderMode::Dvr}}};
 const std::array<std::pair<const char*, SmoothingMethod>, 2> kMethods{{
     {"fivrs", SmoothingMethod::Fivrs}, {"fast", SmoothingMethod::Fast}}};
-const std::array<std::pair<const char*, Lighting>, 2> kLightings{{
-    {"phong", Lighting::Phong}, {"matcap", Lighting::Matcap}}};
+const std::array<std::pair<const char*, Lighting>, 3> kLightings{{
+    {"phong", Lighting::Phong}, {"matcap", Lighting::Matcap}, {"lightmap", Lighting::Lightmap}}};
 const std::array<std::pair<const char*, ShadowMethod>, 2> kShadowMethods{{
     {"map", ShadowMethod::Map}, {"raymarch", ShadowMethod::RayMarched}}};
 const std::array<std::pair<const char*, Background>, 4> kBackgrounds{{

@@ -26,7 +26,10 @@ enum class ShadowMethod {
   RayMarched,  // a ray towards the light from every shaded point, through the volume
 };
 
-enum class Lighting { Phong, Matcap };
+// Phong: a key light and a headlight fill, both following the camera. Matcap: a studio clay look
+// up by the eye-space normal. Lightmap: the operating room's light fixed to the patient (Lightmap.h)
+// plus the key light.
+enum class Lighting { Phong, Matcap, Lightmap };
 enum class Background { Gradient, Black, Grey, White };
 
 // One control point of the CT transfer function: colour and opacity at an image value.

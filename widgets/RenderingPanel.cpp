@@ -201,6 +201,7 @@ RenderingPanel::RenderingPanel(View3DWidget* view, QWidget* parent) : QWidget(pa
   lighting_ = new QComboBox;
   lighting_->addItem(tr("Phong"), int(Lighting::Phong));
   lighting_->addItem(tr("Matcap (studio clay)"), int(Lighting::Matcap));
+  lighting_->addItem(tr("Lightmap (room light, fixed to the patient)"), int(Lighting::Lightmap));
   form->addRow(tr("Lighting"), lighting_);
   sampleDistance_ = new QDoubleSpinBox;
   sampleDistance_->setRange(0.0, 5.0);

@@ -17,7 +17,7 @@
 const char* const kRenderUsage =
     "  render PATH --out FILE.png [--size WxH] [--preset NAME] [--smoothing N] [--shadows on|off]\n"
     "         [--shadow-method map|raymarch]\n"
-    "         [--mode labels|labels-ct|dvr] [--smoothing-method fast|fivrs] [--lighting phong|matcap]\n"
+    "         [--mode labels|labels-ct|dvr] [--smoothing-method fast|fivrs] [--lighting phong|matcap|lightmap]\n"
     "         [--background gradient|black|grey|white] [--sample-distance MM]\n"
     "         [--crop I0,I1,J0,J1,K0,K1] [--azimuth DEG] [--elevation DEG] [--series UID]\n"
     "         [--carve REC]              (REC: a recording folder or file; its removals are applied first)\n"
@@ -88,7 +88,7 @@ std::string parse(const std::vector<std::string>& args, Options* o) {
       } else if (a == "--smoothing-method") {
         if (!fivrs::parseSmoothingMethod(*v, &s.smoothingMethod)) return "--smoothing-method takes fast or fivrs (got '" + *v + "')";
       } else if (a == "--lighting") {
-        if (!fivrs::parseLighting(*v, &s.lighting)) return "--lighting takes phong or matcap (got '" + *v + "')";
+        if (!fivrs::parseLighting(*v, &s.lighting)) return "--lighting takes phong, matcap or lightmap (got '" + *v + "')";
       } else if (a == "--background") {
         if (!fivrs::parseBackground(*v, &s.background)) return "--background takes gradient, black, grey or white (got '" + *v + "')";
       } else if (a == "--sample-distance") {

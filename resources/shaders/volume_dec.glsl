@@ -254,15 +254,31 @@ float fv_keyShadow(vec3 hit, vec3 outward, vec3 pView) {
   return fv_selfShadow(hit, outward) * fv_toolShadow(pView);
 }
 
-// Phong with a key light (the shadow caster) and a weak headlight fill, or a studio matcap
-// looked up by the eye-space normal (procedural: a clay sphere lit by the same key light).
+// Phong with a key light (the shadow caster) and a weak headlight fill, a studio matcap
+// looked up by the eye-space normal (procedural: a clay sphere lit by the same key light), or the
+// lightmap: the room's irradiance by the patient-space normal, plus the key light.
 // Split as a + b * shadow: lighting is affine in the key light's shadow factor, which lets the
 // DVR loop apply one shadow ray per pixel after it.
+// The lightmap's irradiance (vtk_ext/Lightmap.h) for a unit LPS normal.
+vec3 fv_lightmap(vec3 n) {
+  float p[9] = float[9](1.0, n.y, n.z, n.x, n.x * n.y, n.y * n.z, 3.0 * n.z * n.z - 1.0, n.x * n.z, n.x * n.x - n.y * n.y);
+  vec3 e = vec3(0.0);
+  for (int k = 0; k < 9; ++k) e += fv_lightmapSh[k] * p[k];
+  return max(e, vec3(0.0));
+}
+
 void fv_shadeSplit(vec3 albedo, vec3 n, vec3 v, out vec3 a, out vec3 b) {
   if (dot(n, v) < 0.0) n = -n;
   vec3 l = normalize(fv_lightDir);
   float nl = max(dot(n, l), 0.0);
-  if (fv_lighting == 1) {
+  if (fv_lighting == 2) {
+    // The room, fixed to the patient (eye normal back to LPS), plus the key light and a gloss.
+    vec3 world = normalize(mat3(in_inverseModelViewMatrix) * n);
+    vec3 h = normalize(l + v);
+    float spec = nl > 0.0 ? pow(max(dot(n, h), 0.0), fv_material.w) : 0.0;
+    a = albedo * 0.85 * fv_lightmap(world);
+    b = albedo * 0.45 * nl + 0.5 * fv_material.z * spec;
+  } else if (fv_lighting == 1) {
     float fill = 0.5 + 0.5 * n.y;
     float rim = pow(1.0 - max(n.z, 0.0), 3.0);
     float gloss = pow(max(dot(n, normalize(l + vec3(0.0, 0.0, 1.0))), 0.0), 28.0);
