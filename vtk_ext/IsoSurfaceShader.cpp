@@ -8,6 +8,7 @@
 #include <vtkVolume.h>
 
 #include "CtPresets.h"
+#include "SurfaceFieldBuilder.h"
 #include "Lightmap.h"
 #include "vtk_ext/ShaderSources.h"
 
@@ -62,14 +63,15 @@ void IsoSurfaceShader::setOutput(Output output, double depthRangeMm) {
 }
 
 void IsoSurfaceShader::setSegments(const std::vector<Segment>& segments) {
+  // Indexed by render index (SurfaceFieldBuilder.h): every segment of every layer has its own.
   float colors[256][4] = {};
-  bool seen[256] = {};
   perLabelPath_ = false;
-  for (const Segment& s : segments) {
-    if (s.layer != 0 || s.labelValue <= 0 || s.labelValue > 255 || seen[s.labelValue]) continue;
-    seen[s.labelValue] = true;
+  for (std::size_t i = 0; i < segments.size(); ++i) {
+    const Segment& s = segments[i];
+    const int r = SurfaceFieldBuilder::renderIndex(i);
+    if (r == 0 || s.labelValue <= 0 || s.labelValue > 255) continue;
     const double a = s.visible3D ? std::clamp(s.opacity, 0.0, 1.0) : 0.0;
-    float* c = colors[s.labelValue];
+    float* c = colors[r];
     c[0] = float(s.color.r), c[1] = float(s.color.g), c[2] = float(s.color.b), c[3] = float(a);
     // The packed field holds every segment, opaque: anything else needs the per-label path.
     if (a < 1.0) perLabelPath_ = true;

@@ -40,8 +40,10 @@ std::vector<uint32_t> axisWeights(int n) {
 std::array<bool, 256> SurfaceFieldBuilder::segmentLabels(const Dataset& dataset) {
   std::array<bool, 256> in{};
   if (!dataset.segmentation) return in;
-  for (const Segment& s : dataset.segmentation->segments())
-    if (s.layer == 0 && s.labelValue > 0 && s.labelValue < 256) in[s.labelValue] = true;
+  const auto& segments = dataset.segmentation->segments();
+  for (std::size_t i = 0; i < segments.size(); ++i)
+    if (segments[i].labelValue > 0 && segments[i].labelValue < 256) in[std::size_t(renderIndex(i))] = true;
+  in[0] = false;
   return in;
 }
 
@@ -123,11 +125,24 @@ void SurfaceFieldBuilder::packFields(const VoxelBox& box) {
   const Dataset& d = *dataset_;
   const ImageGeometry& g = d.geometry();
   // Labels and occupancy only count when they share the image grid (a reader guarantees it; a
-  // mismatch would index out of bounds, so treat it as "no labels" / "untouched").
-  const uint8_t* labels = nullptr;
-  if (d.segmentation && d.segmentation->layerCount() > 0 &&
-      d.segmentation->layer(0).geometry().dims == g.dims)
-    labels = d.segmentation->layer(0).data<uint8_t>();
+  // mismatch would index out of bounds, so treat it as "no labels" / "untouched"). Per layer, a
+  // table from label value to render index; searched from the last layer down.
+  std::vector<const uint8_t*> layers;
+  std::vector<std::array<uint8_t, 256>> toRender;
+  if (d.segmentation) {
+    const auto& segments = d.segmentation->segments();
+    for (int l = 0; l < d.segmentation->layerCount(); ++l) {
+      if (d.segmentation->layer(l).geometry().dims != g.dims) continue;
+      std::array<uint8_t, 256> table{};
+      for (std::size_t i = 0; i < segments.size(); ++i)
+        if (segments[i].layer == l && segments[i].labelValue > 0 && segments[i].labelValue < 256 &&
+            !table[std::size_t(segments[i].labelValue)])
+          table[std::size_t(segments[i].labelValue)] = uint8_t(renderIndex(i));
+      layers.push_back(d.segmentation->layer(l).data<uint8_t>());
+      toRender.push_back(table);
+    }
+  }
+  const int layerCount = int(layers.size());
   const uint8_t* occ = nullptr;
   if (d.occupancy && d.occupancy->geometry().dims == g.dims) occ = d.occupancy->data<uint8_t>();
   const bool labelsSource = options_.source == FieldSource::Labels;
@@ -143,7 +158,8 @@ void SurfaceFieldBuilder::packFields(const VoxelBox& box) {
       uint8_t* out = data_.data() + first * kComponents;
       for (int x = 0; x < rowLength; ++x, out += kComponents) {
         const std::size_t v = first + x;
-        const uint8_t label = labels ? labels[v] : 0;
+        uint8_t label = 0;
+        for (int l = layerCount - 1; l >= 0 && !label; --l) label = toRender[std::size_t(l)][layers[std::size_t(l)][v]];
         const uint8_t o = occ ? occ[v] : 255;
         out[kField] = labelsSource ? (inField[label] ? o : 0) : o;
         out[kLabel] = label;

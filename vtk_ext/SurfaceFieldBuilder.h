@@ -11,7 +11,11 @@
 //   1 Smoothed   Field blurred with the N-wide box filter of the FIVRS N^3 normal: central
 //                differences of it equal the mean of N^3 central differences of Field (both are
 //                linear and shift-invariant), at the cost of one gradient per pixel.
-//   2 Label      label value of layer 0 (read without interpolation in the shader)
+//   2 Label      the segment drawn there, as its render index (renderIndex: its place in the
+//                segment list + 1; 0: none), read without interpolation in the shader. Every
+//                label layer counts: where segments of several layers overlap, the highest
+//                layer's is drawn (in Slicer's files the later layers hold the segments that
+//                overlap those before)
 //   3 Intensity  the image packed into 8 bits over [intensityLo, intensityHi] (CT for DVR), or 0
 //                when the data set has no image of its own (label-only files)
 #include <array>
@@ -32,13 +36,16 @@ class SurfaceFieldBuilder {
   struct Options {
     FieldSource source = FieldSource::Labels;
     int smoothingN = 0;                    // 0 or 1: Smoothed = Field; 2..5: N-wide blur
-    std::array<bool, 256> labelInField{};  // label values of layer 0 that form the surface
+    std::array<bool, 256> labelInField{};  // render indices that form the surface
     bool operator==(const Options& o) const {
       return source == o.source && smoothingN == o.smoothingN && labelInField == o.labelInField;
     }
   };
 
-  // Labels of layer 0 that have a segment (visible or not: visibility is the shader's business).
+  // The render index of segment number `segmentIndex` of the segment list (0: not drawn, past
+  // the 255 an 8-bit channel holds).
+  static int renderIndex(std::size_t segmentIndex) { return segmentIndex < 255 ? int(segmentIndex) + 1 : 0; }
+  // Render indices that have a segment (visible or not: visibility is the shader's business).
   static std::array<bool, 256> segmentLabels(const Dataset& dataset);
   // Whether the image is an intensity volume of its own, not a copy of the label map (ADF files).
   static bool hasIntensityImage(const Dataset& dataset);

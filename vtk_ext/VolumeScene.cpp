@@ -107,6 +107,7 @@ void VolumeScene::setDataset(std::shared_ptr<const Dataset> dataset) {
   hasIntensity_ = dataset_ && SurfaceFieldBuilder::hasIntensityImage(*dataset_);
   mode_ = resolveMode(settings_.mode);
   if (mode_ != Mode::Empty) field_.build(dataset_, fieldOptions());
+  packedSegments_ = segmentKeys();
   if (mode_ == Mode::Empty) {
     field_.clear();
     volume_->SetVisibility(0);
@@ -179,9 +180,22 @@ void VolumeScene::applyShaderState() {
   volume_->Modified();  // new uniform values: make the next render pick them up
 }
 
+std::vector<std::pair<int, int>> VolumeScene::segmentKeys() const {
+  std::vector<std::pair<int, int>> keys;
+  if (dataset_ && dataset_->segmentation)
+    for (const Segment& s : dataset_->segmentation->segments()) keys.emplace_back(s.layer, s.labelValue);
+  return keys;
+}
+
 void VolumeScene::updateSegmentAppearance() {
   shader_.setSegments(dataset_ && dataset_->segmentation ? dataset_->segmentation->segments()
                                                          : std::vector<Segment>{});
+  // Segments added, removed or moved change the render indices the volume holds: repack it.
+  if (!field_.empty() && segmentKeys() != packedSegments_) {
+    packedSegments_ = segmentKeys();
+    const VoxelBox changed = field_.setOptions(fieldOptions());
+    uploader_->enqueue(changed.empty() ? field_.update(field_.wholeBox()) : changed);
+  }
   volume_->Modified();
 }
 

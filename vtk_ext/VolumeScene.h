@@ -9,6 +9,8 @@
 // every setting except the mode and the smoothing method/N are uniforms: no upload at all.
 #include <array>
 #include <memory>
+#include <utility>
+#include <vector>
 
 #include <vtkSmartPointer.h>
 
@@ -87,6 +89,7 @@ class VolumeScene {
   SurfaceFieldBuilder::Options fieldOptions() const;
   void applyGeometry(const ImageGeometry& g);
   void applyShaderState();
+  std::vector<std::pair<int, int>> segmentKeys() const;  // (layer, label value) per segment
   void onRenderStart(vtkObject*, unsigned long, void*);
   void onRenderEnd(vtkObject*, unsigned long, void*);
 
@@ -104,6 +107,7 @@ class VolumeScene {
   std::unique_ptr<PartialTextureUploader> uploader_;
   IsoSurfaceShader shader_;
   vtkSmartPointer<vtkRenderPass> shadowPass_;
+  std::vector<std::pair<int, int>> packedSegments_;  // the segment list the field was packed with
   unsigned long startTag_ = 0, endTag_ = 0;
 };
 

@@ -52,6 +52,34 @@ double bruteSmoothed(const Builder& b, int i, int j, int k, int n) {
 class TestSurfaceField : public QObject {
   Q_OBJECT
  private slots:
+  void everyLabelLayerIsPacked() {
+    // Segments in a second layer (Slicer's overlapping segments): their own render indices, the
+    // higher layer's segment where two overlap; layer 1 reuses label value 1 for another segment.
+    auto d = test::makeBoxesDataset();
+    d->segmentation->addLayer();
+    uint8_t* l1 = d->segmentation->layer(1).data<uint8_t>();
+    const ImageGeometry& g = d->geometry();
+    for (int k = 2; k < 8; ++k)
+      for (int j = 2; j < 8; ++j)
+        for (int i = 5; i < 11; ++i) l1[g.linearIndex(i, j, k)] = 1;  // overlaps Bone for i = 5..7
+    l1[g.linearIndex(18, 1, 1)] = 2;
+    Segment tumour, vessel;
+    tumour.id = "Segment_3", tumour.name = "Tumour", tumour.layer = 1, tumour.labelValue = 1;
+    vessel.id = "Segment_4", vessel.name = "Vessel", vessel.layer = 1, vessel.labelValue = 2;
+    d->segmentation->segments().push_back(tumour);
+    d->segmentation->segments().push_back(vessel);
+    Builder b;
+    b.build(d, labelOptions(*d, 0));
+    QCOMPARE(int(b.at(3, 3, 3, Builder::kLabel)), 1);   // Bone only
+    QCOMPARE(int(b.at(6, 3, 3, Builder::kLabel)), 3);   // Bone and Tumour: the higher layer
+    QCOMPARE(int(b.at(9, 3, 3, Builder::kLabel)), 3);   // Tumour only
+    QCOMPARE(int(b.at(13, 11, 4, Builder::kLabel)), 2); // Facial nerve (layer 0, label 2)
+    QCOMPARE(int(b.at(18, 1, 1, Builder::kLabel)), 4);  // Vessel (layer 1, label 2)
+    for (const auto& [i, j, k] : {std::array<int, 3>{3, 3, 3}, {6, 3, 3}, {9, 3, 3}, {18, 1, 1}})
+      QCOMPARE(int(b.at(i, j, k, Builder::kField)), 255);
+    QCOMPARE(int(b.at(11, 3, 3, Builder::kField)), 0);
+  }
+
   void packsFieldLabelsAndIntensity() {
     auto d = test::makeBoxesDataset();
     // Label 7 has no segment: it must not form a surface (the shader would have no colour).
@@ -68,7 +96,7 @@ class TestSurfaceField : public QObject {
     QCOMPARE(int(b.at(4, 4, 4, Builder::kLabel)), 1);
     QCOMPARE(int(b.at(13, 11, 4, Builder::kLabel)), 2);
     QCOMPARE(int(b.at(0, 0, 0, Builder::kField)), 0);   // unnamed label
-    QCOMPARE(int(b.at(0, 0, 0, Builder::kLabel)), 7);
+    QCOMPARE(int(b.at(0, 0, 0, Builder::kLabel)), 0);   // no segment: nothing to draw
     QCOMPARE(int(b.at(10, 0, 0, Builder::kField)), 0);  // background
     QCOMPARE(int(b.at(3, 3, 3, Builder::kSmoothed)), 100);  // N = 0: a copy of the field
     // The CT (value 10 i + j) packed linearly over its range.

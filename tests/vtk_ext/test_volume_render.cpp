@@ -453,6 +453,34 @@ class TestVolumeRender : public QObject {
     QVERIFY(meanDiff(grab(), plain) < 0.01);
   }
 
+  void segmentsOfEveryLayerAreDrawn() {
+    // A segment in a second label layer (Slicer's overlapping segments): drawn in its colour,
+    // hidden with its visibility like any other.
+    reset(64);
+    scene_->segmentation->addLayer();
+    uint8_t* l1 = scene_->segmentation->layer(1).data<uint8_t>();
+    const ImageGeometry& g = scene_->geometry();
+    for (int k = 0; k < g.dims[2]; ++k)
+      for (int j = 0; j < g.dims[1]; ++j)
+        for (int i = 0; i < g.dims[0]; ++i) {
+          const Vec3 p = g.indexToPhysical({double(i), double(j), double(k)});
+          if (std::abs(p[0] - 14) < 5 && std::abs(p[1] - 2) < 5 && std::abs(p[2] - 14) < 5) l1[g.linearIndex(i, j, k)] = 1;
+        }
+    Segment cube;
+    cube.id = "Segment_4", cube.name = "Cube", cube.layer = 1, cube.labelValue = 1, cube.color = {0.1, 0.8, 0.2};
+    scene_->segmentation->segments().push_back(cube);
+    r_->setDataset(scene_);
+    const QImage shown = show(look(3, false));
+    keep(shown, "layer1");
+    const QPoint at = project(r_->renderer(), {14, -3, 14}).toPoint();
+    QVERIFY2(qGreen(shown.pixel(at)) > qRed(shown.pixel(at)) + 40, "the layer-1 cube should be green where it projects");
+    scene_->segmentation->segments().back().visible3D = false;
+    r_->scene().updateSegmentAppearance();
+    const QImage hidden = grab();
+    QVERIFY(qGreen(hidden.pixel(at)) < qRed(hidden.pixel(at)) + 10);
+    reset();
+  }
+
   void oddGridsDoNotBreak() {
     // Anisotropic, tiny and rotated grids: no crash, something drawn.
     auto d = test::makeRenderScene(40);
