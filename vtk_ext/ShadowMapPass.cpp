@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include <vtkCamera.h>
 #include <vtkInformation.h>
@@ -12,6 +13,8 @@
 #include <vtkOpenGLFramebufferObject.h>
 #include <vtkOpenGLRenderWindow.h>
 #include <vtkOpenGLState.h>
+#include <vtkProp.h>
+#include <vtk_glew.h>
 #include <vtkRenderState.h>
 #include <vtkRenderStepsPass.h>
 #include <vtkRenderer.h>
@@ -62,7 +65,10 @@ void ShadowMapPass::Render(const vtkRenderState* s) {
   if (mapReady_) lastMapSize_ = mapSize_;
   delegate_->Render(s);
   NumberOfRenderedProps = delegate_->GetNumberOfRenderedProps();
-  if (mapReady_) mapTexture()->Deactivate();
+  if (mapReady_) {
+    mapTexture()->Deactivate();
+    if (vtkTextureObject* depth = map_->GetDepthAttachmentAsTextureObject()) depth->Deactivate();
+  }
   mapReady_ = false;
 }
 
@@ -171,21 +177,54 @@ bool ShadowMapPass::renderMap(const vtkRenderState* s, vtkOpenGLRenderWindow* wi
   ren->GetBackground(background);
   ren->GetBackground2(background2);
   const bool gradient = ren->GetGradientBackground();
-  ren->SetBackground(1, 1, 1);  // packed depth 1: nothing between the light and infinity
+  ren->SetBackground(1, 1, 1);
   ren->GradientBackgroundOff();
   scene_->setOutput(IsoSurfaceShader::Output::Depth, depthRangeMm_);
 
-  vtkProp* props[1] = {scene_->volume()};
-  vtkRenderState mapState(ren);
-  mapState.SetPropArrayAndCount(props, 1);  // the volume only: the drill's shadow is analytic
-  mapState.SetFrameBuffer(map_);
+  // Opaque props (the drill) occlude too: their depth alone goes into the map's depth buffer
+  // first, and the volume's rays, which end at opaque depth, leave "nothing" behind them.
+  std::vector<vtkProp*> occluders;
+  for (int i = 0; i < s->GetPropArrayCount(); ++i) {
+    vtkProp* p = s->GetPropArray()[i];
+    if (p && p != scene_->volume() && p->GetVisibility() && !p->IsA("vtkActor2D") && !p->IsA("vtkVolume"))
+      occluders.push_back(p);
+  }
   vtkOpenGLState* state = window->GetState();
   state->PushFramebufferBindings();
   map_->Bind();
   map_->ActivateDrawBuffer(0);
   map_->ActivateReadBuffer(0);
+  {
+    vtkOpenGLState::ScopedglClearColor clearColor(state);
+    vtkOpenGLState::ScopedglViewport viewportSaver(state);
+    vtkOpenGLState::ScopedglEnableDisable scissor(state, GL_SCISSOR_TEST);
+    state->vtkglDisable(GL_SCISSOR_TEST);
+    state->vtkglViewport(0, 0, size, size);
+    state->vtkglClearColor(1.f, 1.f, 1.f, 1.f);  // packed depth 1: nothing between the light and infinity
+    state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    state->vtkglDepthMask(GL_TRUE);
+    state->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  }
+  const int preserveColor = ren->GetPreserveColorBuffer(), preserveDepth = ren->GetPreserveDepthBuffer();
+  ren->PreserveColorBufferOn();  // cleared above; the two renders below add to one map
+  ren->PreserveDepthBufferOn();
+  if (!occluders.empty()) {
+    vtkRenderState occluderState(ren);
+    occluderState.SetPropArrayAndCount(occluders.data(), int(occluders.size()));
+    occluderState.SetFrameBuffer(map_);
+    state->vtkglColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    delegate_->Render(&occluderState);
+    state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  }
+  vtkProp* props[1] = {scene_->volume()};
+  vtkRenderState mapState(ren);
+  mapState.SetPropArrayAndCount(props, 1);
+  mapState.SetFrameBuffer(map_);
   delegate_->Render(&mapState);
   state->PopFramebufferBindings();
+  ren->SetPreserveColorBuffer(preserveColor);
+  ren->SetPreserveDepthBuffer(preserveDepth);
+  occludersInMap_ = !occluders.empty();
 
   scene_->setOutput(IsoSurfaceShader::Output::Shaded);
   ren->SetBackground(background);
@@ -223,6 +262,8 @@ bool ShadowMapPass::PreReplaceShaderValues(std::string&, std::string&, std::stri
   fragmentShader.insert(at + tag.size(),
                         "\n#define FV_SHADOW_MAP\n"
                         "uniform sampler2D fv_shadowMap;\n"
+                        "uniform sampler2D fv_shadowDepth;  // the opaque props' depth (the drill)\n"
+                        "uniform vec2 fv_shadowDepthRange;\n"
                         "uniform mat4 fv_viewToShadow;\n"
                         "uniform int fv_shadowMapOn;\n"
                         "uniform vec3 fv_shadowMapParams;  // texel (uv), PCF step (texels), bias (depth)\n");
@@ -233,8 +274,16 @@ bool ShadowMapPass::SetShaderParameters(vtkShaderProgram* program, vtkAbstractMa
                                         vtkOpenGLVertexArrayObject*) {
   if (!scene_ || prop != scene_->volume() || !dummy_) return true;
   vtkTextureObject* map = mapReady_ ? mapTexture() : dummy_;
+  vtkTextureObject* depth = mapReady_ ? map_->GetDepthAttachmentAsTextureObject() : dummy_;
+  if (!depth) depth = dummy_;
   map->Activate();
+  depth->Activate();
   program->SetUniformi("fv_shadowMap", map->GetTextureUnit());
+  program->SetUniformi("fv_shadowDepth", depth->GetTextureUnit());
+  // The depth buffer's [0, 1] is the light camera's clipping range, linearly (orthographic).
+  const double* clip = lightCamera_->GetClippingRange();
+  const float depthRange[2] = {float(clip[0] / depthRangeMm_), float((clip[1] - clip[0]) / depthRangeMm_)};
+  program->SetUniform2f("fv_shadowDepthRange", depthRange);
   program->SetUniformi("fv_shadowMapOn", mapReady_ ? 1 : 0);
   program->SetUniformMatrix4x4("fv_viewToShadow", viewToShadow_.data());
   // PCF: 5x5 taps `step` texels apart, wider with the softness; the bias grows with the kernel's

@@ -5,8 +5,9 @@
 // depth output mode into a texture: per texel the distance of the first surface from the light,
 // 24 bits packed in RGB. The normal render then looks every shaded point up in it: lit where it is
 // not farther from the light than the map says, averaged over a 5x5 PCF kernel whose width
-// follows RenderSettings::shadowSoftness. The drill's shadow stays analytic (burr sphere and shaft
-// cylinder, IsoSurfaceShader::setTool), multiplied in.
+// follows RenderSettings::shadowSoftness. Opaque props (the drill) are rendered into the map's
+// depth buffer first, so they cast their shadow through the map as well (the analytic tool
+// shadow of the ray-marched method is then not used).
 //
 // The pass wraps the renderer's usual steps (vtkRenderStepsPass, or a given delegate) and takes
 // part in the volume's shader build through VTK's vtkOpenGLRenderPass API while it renders: it
@@ -80,6 +81,7 @@ class ShadowMapPass : public vtkOpenGLRenderPass {
   vtkTextureObject* dummy_ = nullptr;  // bound while no map is (a sampler must name a 2D texture)
   int mapSize_ = 0, lastMapSize_ = 0;
   bool mapReady_ = false;
+  bool occludersInMap_ = false;
   double depthRangeMm_ = 1.0, mapMmPerTexel_ = 1.0;
   std::array<float, 16> viewToShadow_{};  // column-major, for glUniformMatrix4fv
 };

@@ -226,9 +226,12 @@ float fv_toolShadow(vec3 pView) {
 #ifdef FV_SHADOW_MAP
 // The shadow map of vtk_ext/ShadowMapPass (which defines FV_SHADOW_MAP and these uniforms): the
 // first surface's distance from the key light, 24 bits in r, g, b (1 = nothing in the way).
+// The nearer of the volume's surface and an opaque prop (the drill, in the depth buffer).
 float fv_mapDepth(vec2 uv) {
   vec3 c = floor(texture(fv_shadowMap, uv).rgb * 255.0 + 0.5);
-  return dot(c, vec3(65536.0, 256.0, 1.0)) / 16777215.0;
+  float volume = dot(c, vec3(65536.0, 256.0, 1.0)) / 16777215.0;
+  float prop = fv_shadowDepthRange.x + texture(fv_shadowDepth, uv).r * fv_shadowDepthRange.y;
+  return min(volume, prop);
 }
 
 // Percentage-closer filtering: the share of 5x5 map texels around the point's place in the map
@@ -245,11 +248,11 @@ float fv_mapShadow(vec3 pView) {
 }
 #endif
 
-// The key light's shadow at a surface point: the shadow map where the pass made one, else a
-// ray towards the light through the volume; times the drill's analytic shadow.
+// The key light's shadow at a surface point: the shadow map where the pass made one (the drill
+// is in it), else a ray towards the light through the volume times the drill's analytic shadow.
 float fv_keyShadow(vec3 hit, vec3 outward, vec3 pView) {
 #ifdef FV_SHADOW_MAP
-  if (fv_shadowMapOn == 1) return fv_mapShadow(pView) * fv_toolShadow(pView);
+  if (fv_shadowMapOn == 1) return fv_mapShadow(pView);
 #endif
   return fv_selfShadow(hit, outward) * fv_toolShadow(pView);
 }

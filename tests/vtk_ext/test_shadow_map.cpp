@@ -1,16 +1,19 @@
 // The shadow map (vtk_ext/ShadowMapPass) under Xvfb + llvmpipe, on the render test scene (a ball
 // in front of a wall, the key light at the upper left): a map is made exactly when the settings
 // ask for one, its shadow falls where the ray-marched one does, PCF widens the penumbra with the
-// softness, carving the ball lets light through, and DVR is shadowed through the map too.
+// softness, carving the ball lets light through, the drill casts its shadow through the map, and
+// DVR is shadowed through the map too.
 #include <QImage>
 #include <QTest>
 
 #include <cmath>
 
+#include <vtkAssembly.h>
 #include <vtkCamera.h>
 #include <vtkRenderer.h>
 
 #include "RenderTestScene.h"
+#include "vtk_ext/DrillActor.h"
 #include "vtk_ext/OffscreenRenderer.h"
 #include "vtk_ext/ShadowMapPass.h"
 
@@ -167,6 +170,44 @@ class TestShadowMap : public QObject {
     QVERIFY(dropBefore > 40);
     QVERIFY(std::abs(dropAfter) < 2);
     QVERIFY(count(shadowAfter) < count(ballShadow) / 2);
+  }
+
+  void theDrillCastsItsShadowThroughTheMap() {
+    // The drill (an opaque actor in the renderer) in front of the wall, away from the ball.
+    DrillActor drill;
+    drill.setBurr(6.0, false);
+    drill.setPose({12, -2, 14}, {0.2, -0.6, 0.77});
+    drill.setVisible(true);
+    const auto render = [&](const RenderSettings& s, bool withDrill) {
+      if (withDrill) r_->renderer()->AddActor(drill.prop());
+      const std::vector<int> l = show(s);
+      if (withDrill) r_->renderer()->RemoveActor(drill.prop());
+      return l;
+    };
+    const std::vector<int> plainOff = render(look(false, ShadowMethod::Map), false),
+                           drillOff = render(look(false, ShadowMethod::Map), true);
+    std::vector<bool> silhouette(plainOff.size());
+    for (std::size_t i = 0; i < plainOff.size(); ++i) silhouette[i] = std::abs(plainOff[i] - drillOff[i]) > 2;
+    const auto castShadow = [&](ShadowMethod m) {
+      const std::vector<int> without = render(look(true, m), false), with = render(look(true, m), true);
+      const auto d = darker(without, with, 25);
+      int n = 0;
+      for (std::size_t i = 0; i < d.size(); ++i) n += d[i] && !silhouette[i];
+      return n;
+    };
+    const int map = castShadow(ShadowMethod::Map), marched = castShadow(ShadowMethod::RayMarched);
+    if (const QString dir = qEnvironmentVariable("FIVRS_TEST_ARTIFACTS"); !dir.isEmpty()) {
+      r_->renderer()->AddActor(drill.prop());
+      r_->setSettings(look(true, ShadowMethod::Map));
+      std::string error;
+      r_->writePng((dir + "/shadow_drill.png").toStdString(), &error);
+      r_->renderer()->RemoveActor(drill.prop());
+    }
+    qInfo("drill silhouette %d pixels; its shadow on the anatomy: map %d pixels, ray-marched without the analytic "
+          "tool shadow %d", count(silhouette), map, marched);
+    QVERIFY(count(silhouette) > 100);
+    QVERIFY(map > 150);
+    QVERIFY(marched < 10);  // the ray-marched method needs the analytic tool shadow for this
   }
 
   void dvrIsShadowedThroughTheMap() {
