@@ -224,7 +224,6 @@ bool ShadowMapPass::renderMap(const vtkRenderState* s, vtkOpenGLRenderWindow* wi
   state->PopFramebufferBindings();
   ren->SetPreserveColorBuffer(preserveColor);
   ren->SetPreserveDepthBuffer(preserveDepth);
-  occludersInMap_ = !occluders.empty();
 
   scene_->setOutput(IsoSurfaceShader::Output::Shaded);
   ren->SetBackground(background);

@@ -81,7 +81,6 @@ class ShadowMapPass : public vtkOpenGLRenderPass {
   vtkTextureObject* dummy_ = nullptr;  // bound while no map is (a sampler must name a 2D texture)
   int mapSize_ = 0, lastMapSize_ = 0;
   bool mapReady_ = false;
-  bool occludersInMap_ = false;
   double depthRangeMm_ = 1.0, mapMmPerTexel_ = 1.0;
   std::array<float, 16> viewToShadow_{};  // column-major, for glUniformMatrix4fv
 };
