@@ -43,6 +43,30 @@ std::shared_ptr<const Dataset> realAnatomyOrDemo(QString* name) {
   return makeDemoTemporalBone({0.25});
 }
 
+InterleavedFrames interleavedFrames(std::vector<std::unique_ptr<OffscreenRenderer>>& renderers, int rounds) {
+  const std::size_t n = renderers.size();
+  InterleavedFrames out;
+  out.ms.resize(n);
+  std::vector<std::vector<double>> ratios(n);
+  for (int round = 0; round < rounds; ++round) {
+    std::vector<double> t(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::size_t v = (std::size_t(round) + k) % n;
+      QElapsedTimer timer;
+      timer.start();
+      renderers[v]->render();
+      t[v] = timer.nsecsElapsed() / 1e6;
+      out.ms[v].push_back(t[v]);
+    }
+    for (std::size_t v = 0; v < n; ++v) ratios[v].push_back(t[v] / t[0]);
+  }
+  for (std::size_t v = 0; v < n; ++v) {
+    out.medianMs.push_back(median(out.ms[v]));
+    out.medianRatio.push_back(median(ratios[v]));
+  }
+  return out;
+}
+
 namespace {
 
 constexpr int kViewport = 512;
@@ -128,29 +152,13 @@ const SmoothingResult& smoothingTimes() {
     r.back()->render();
     r.back()->render();
   }
-  // Frames of one round are adjacent in time, so their ratios cancel slow changes of machine
-  // load; the order rotates so that no variant always runs first. The figure is the median of the
-  // per-round ratios.
-  constexpr int kRounds = 21;
-  std::vector<double> ms[3], fastRatio, fivrsRatio;
-  for (int round = 0; round < kRounds; ++round) {
-    double t[3];
-    for (int k = 0; k < 3; ++k) {
-      const int v = (round + k) % 3;
-      QElapsedTimer timer;
-      timer.start();
-      r[v]->render();
-      t[v] = msSince(timer);
-      ms[v].push_back(t[v]);
-    }
-    fastRatio.push_back(t[1] / t[0]);
-    fivrsRatio.push_back(t[2] / t[0]);
-  }
-  res.off = median(ms[0]);
-  res.fast = median(ms[1]);
-  res.fivrs = median(ms[2]);
-  res.fastRatio = median(fastRatio);
-  res.fivrsRatio = median(fivrsRatio);
+  const InterleavedFrames f = interleavedFrames(r, 21);
+  res.off = f.medianMs[0];
+  res.fast = f.medianMs[1];
+  res.fivrs = f.medianMs[2];
+  res.fastRatio = f.medianRatio[1];
+  res.fivrsRatio = f.medianRatio[2];
+  const std::vector<double>* ms = f.ms.data();
   res.fastMinRatio = *std::min_element(ms[1].begin(), ms[1].end()) / *std::min_element(ms[0].begin(), ms[0].end());
   res.fivrsMinRatio = *std::min_element(ms[2].begin(), ms[2].end()) / *std::min_element(ms[0].begin(), ms[0].end());
   cache = res;

@@ -5,8 +5,6 @@
 //   shadow_raymarch_frame_ratio  frame with the ray-marched shadow / frame with shadows off
 // One renderer per variant, frames interleaved with the order rotating; medians of per-round
 // ratios of adjacent frames.
-#include <QElapsedTimer>
-
 #include <algorithm>
 #include <optional>
 
@@ -42,25 +40,12 @@ const ShadowCosts& shadowCosts() {
     r.back()->render();
     r.back()->render();
   }
-  std::vector<double> ms[3], mapRatio, marchedRatio;
-  for (int round = 0; round < kRounds; ++round) {
-    double t[3];
-    for (int k = 0; k < 3; ++k) {
-      const int v = (round + k) % 3;
-      QElapsedTimer timer;
-      timer.start();
-      r[std::size_t(v)]->render();
-      t[v] = timer.nsecsElapsed() / 1e6;
-      ms[v].push_back(t[v]);
-    }
-    mapRatio.push_back(t[1] / t[0]);
-    marchedRatio.push_back(t[2] / t[0]);
-  }
-  res.off = median(ms[0]);
-  res.map = median(ms[1]);
-  res.marched = median(ms[2]);
-  res.mapRatio = median(mapRatio);
-  res.marchedRatio = median(marchedRatio);
+  const InterleavedFrames f = interleavedFrames(r, kRounds);
+  res.off = f.medianMs[0];
+  res.map = f.medianMs[1];
+  res.marched = f.medianMs[2];
+  res.mapRatio = f.medianRatio[1];
+  res.marchedRatio = f.medianRatio[2];
   cache = res;
   return *cache;
 }
