@@ -12,6 +12,7 @@
 #include <vtkCamera.h>
 #include <vtkRenderer.h>
 
+#include "ImageCompare.h"
 #include "RenderTestScene.h"
 #include "vtk_ext/DrillActor.h"
 #include "vtk_ext/OffscreenRenderer.h"
@@ -100,7 +101,10 @@ class TestShadowMap : public QObject {
   }
 
   void aMapIsMadeExactlyWhenAsked() {
-    show(look(true, ShadowMethod::Map));
+    r_->setSettings(look(true, ShadowMethod::Map));
+    const RgbImage frame = r_->grab();
+    QImage img(frame.rgb.data(), frame.width, frame.height, 3 * frame.width, QImage::Format_RGB888);
+    FIVRS_COMPARE_BASELINE(img.convertToFormat(QImage::Format_RGB32), "render_shadow_map");
     QCOMPARE(pass()->mapSize(), kSize / 2);  // half the renderer's side
     QCOMPARE(ShadowMapPass::mapSizeFor(4000, 3000), 1024);
     QCOMPARE(ShadowMapPass::mapSizeFor(100, 40), 40);
