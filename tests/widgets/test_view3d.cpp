@@ -25,6 +25,7 @@
 #include "ImageCompare.h"
 #include "support/GuiTestMain.h"
 #include "vtk_ext/VolumeScene.h"
+#include "vtk_ext/ShadowMapPass.h"
 #include "widgets/RenderingPanel.h"
 #include "widgets/View3DWidget.h"
 #include "widgets/VtkBridgeWidget.h"
@@ -585,9 +586,16 @@ class TestView3D : public QObject {
       if (c->findData(int(ShadowMethod::RayMarched)) >= 0 && c->count() == 2 && c->itemText(0).contains("map")) method = c;
     QVERIFY(method);
     QCOMPARE(method->currentData().toInt(), int(ShadowMethod::RayMarched));
+    const QImage marched = grab();
     method->setCurrentIndex(method->findData(int(ShadowMethod::Map)));
     emit method->activated(method->currentIndex());
     QCOMPARE(view_->renderSettings().get().shadowMethod, ShadowMethod::Map);
+    // The map is made inside the widget's own framebuffer too: the same shadows, give or take.
+    const QImage mapped = grab();
+    keep(mapped, "shadow_map");
+    QVERIFY(static_cast<ShadowMapPass*>(view_->scene().shadowPass())->mapSize() > 0);
+    QVERIFY2(meanDiff(mapped, marched) < 3.0, qPrintable(QString("map vs ray-marched: %1").arg(meanDiff(mapped, marched))));
+    QVERIFY(meanDiff(mapped, background_) > 5.0);
     // The transfer-function editor: a click adds a point, which makes the preset "edited".
     auto* tf = panel.findChild<TransferFunctionEditor*>();
     QVERIFY(tf);
