@@ -1,14 +1,19 @@
 #pragma once
-// What the rendering benchmarks share (bench_render.cpp, bench_shadows.cpp).
+// What the rendering benchmarks share (bench_render.cpp, bench_shadows.cpp, bench_cameras.cpp,
+// bench_hmd.cpp).
 #include <QString>
 
 #include <memory>
 #include <vector>
 
+#include "Benchmark.h"
 #include "core/Dataset.h"
 #include "vtk_ext/OffscreenRenderer.h"
 
 namespace fivrs::bench {
+
+// True when an X display can be opened; otherwise false with f->note saying why not measured.
+bool haveDisplay(Figure* f);
 
 // The real FIVRS anatomy (../shared/data/fivrs-ear3-171) when it is there, else the demo at a
 // similar size; *name says which.

@@ -29,6 +29,7 @@
 #include <vtkRenderer.h>
 
 #include "Benchmark.h"
+#include "RenderBench.h"
 #include "RecordBench.h"
 #include "io/DataSource.h"
 #include "vtk_ext/OffscreenRenderer.h"
@@ -38,13 +39,6 @@ namespace fivrs::bench {
 namespace {
 
 constexpr int kRounds = 9;
-
-bool haveDisplay(Figure* f) {
-  std::string why;
-  if (OffscreenRenderer::displayAvailable(&why)) return true;
-  f->note = "not measured: " + QString::fromStdString(why);
-  return false;
-}
 
 double timedMs(const std::function<void()>& work) {
   QElapsedTimer t;
@@ -215,10 +209,10 @@ Figure renderedFramesCpuShare() {
 }
 
 const Register r1("camera_capture_ms", captureMs);
-const Register r5("record_camera_cpu_share_10hz_rendered", renderedFramesCpuShare);
 const Register r2("camera_stereo_pair_ms", stereoPairMs);
 const Register r3("camera_segmentation_depth_ms", segmentationDepthMs);
 const Register r4("camera_capture_vs_view_frame_ratio", captureVsViewRatio);
+const Register r5("record_camera_cpu_share_10hz_rendered", renderedFramesCpuShare);
 
 }  // namespace
 }  // namespace fivrs::bench

@@ -20,6 +20,7 @@
 #include <vtkRenderer.h>
 
 #include "Benchmark.h"
+#include "RenderBench.h"
 #include "io/DemoTemporalBone.h"
 #include "vtk_ext/HmdDistortionPass.h"
 #include "vtk_ext/HmdTestScene.h"
@@ -27,13 +28,6 @@
 
 namespace fivrs::bench {
 namespace {
-
-bool haveDisplay(Figure* f) {
-  std::string why;
-  if (OffscreenRenderer::displayAvailable(&why)) return true;
-  f->note = "not measured: " + QString::fromStdString(why);
-  return false;
-}
 
 HeadsetProfile vivePro() {
   HeadsetProfile p;

@@ -43,6 +43,13 @@ std::shared_ptr<const Dataset> realAnatomyOrDemo(QString* name) {
   return makeDemoTemporalBone({0.25});
 }
 
+bool haveDisplay(Figure* f) {
+  std::string why;
+  if (OffscreenRenderer::displayAvailable(&why)) return true;
+  f->note = "not measured: " + QString::fromStdString(why);
+  return false;
+}
+
 InterleavedFrames interleavedFrames(std::vector<std::unique_ptr<OffscreenRenderer>>& renderers, int rounds) {
   const std::size_t n = renderers.size();
   InterleavedFrames out;
@@ -70,13 +77,6 @@ InterleavedFrames interleavedFrames(std::vector<std::unique_ptr<OffscreenRendere
 namespace {
 
 constexpr int kViewport = 512;
-
-bool haveDisplay(Figure* f) {
-  std::string why;
-  if (OffscreenRenderer::displayAvailable(&why)) return true;
-  f->note = "not measured: " + QString::fromStdString(why);
-  return false;
-}
 
 double msSince(const QElapsedTimer& t) { return t.nsecsElapsed() / 1e6; }
 

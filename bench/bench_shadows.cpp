@@ -52,11 +52,7 @@ const ShadowCosts& shadowCosts() {
 
 Figure ratio(bool map) {
   Figure f{std::nullopt, "ratio", "lower", ""};
-  std::string why;
-  if (!OffscreenRenderer::displayAvailable(&why)) {
-    f.note = "not measured: " + QString::fromStdString(why);
-    return f;
-  }
+  if (!haveDisplay(&f)) return f;
   const ShadowCosts& c = shadowCosts();
   f.value = map ? c.mapRatio : c.marchedRatio;
   f.note = QString("frame time at %1x%1 with %2 / with shadows off, on %3 (default view and settings, softness "

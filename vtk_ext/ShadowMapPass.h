@@ -52,7 +52,7 @@ class ShadowMapPass : public vtkOpenGLRenderPass {
                            vtkOpenGLVertexArrayObject* vao = nullptr) override;
 
   // The last frame's map, for tests: its size (0 when none was made) and the light camera.
-  int mapSize() const { return mapReady_ || lastMapSize_ ? lastMapSize_ : 0; }
+  int mapSize() const { return lastMapSize_; }
   vtkCamera* lightCamera() const { return lightCamera_; }
   vtkTextureObject* mapTexture() const;
   // The map's side for a renderer of w x h pixels: half its smaller side (the PCF kernel blurs
