@@ -14,6 +14,7 @@
 
 #include "core/CameraFrame.h"
 #include "core/Dataset.h"
+#include "io/recording/CameraCompression.h"
 #include "sim/DrillInput.h"
 #include "sim/DrillParameters.h"
 #include "sim/LatestValue.h"
@@ -66,7 +67,10 @@ class DrillSession : public QObject {
   // Give the next recordings /gaze_data (an eye tracker is used); takes effect at start().
   void setRecordGaze(bool on) { recordGaze_ = on; }
   // Give the next recordings /vision_data with frames of this size (0: no cameras).
-  void setRecordCameras(int width, int height) { cameraWidth_ = width, cameraHeight_ = height; }
+  void setRecordCameras(int width, int height,
+                        recording::CameraCompression compression = recording::kDefaultCameraCompression) {
+    cameraWidth_ = width, cameraHeight_ = height, cameraCompression_ = compression;
+  }
   // Hands a camera frame to the recording (dropped, and counted by it, when not recording).
   void recordCameraFrame(CameraFrame frame);
   // The view (head) camera's pose at a displayed frame, session clock: the recording's camera_pose.
@@ -134,6 +138,7 @@ class DrillSession : public QObject {
   bool startRecorder();
   bool recordGaze_ = false;
   int cameraWidth_ = 0, cameraHeight_ = 0;
+  recording::CameraCompression cameraCompression_ = recording::kDefaultCameraCompression;
   std::shared_ptr<std::atomic<int64_t>> clockOrigin_ = std::make_shared<std::atomic<int64_t>>(-1);
   void closeRecorder();
   sim::LatestValue<sim::DrillInput> input_;

@@ -27,6 +27,7 @@
 
 #include "Benchmark.h"
 #include "core/CameraFrame.h"
+#include "io/recording/ChunkCompressor.h"
 #include "io/recording/Hdf5Util.h"
 #include "io/recording/SessionReader.h"
 #include "io/recording/SessionRecorder.h"
@@ -125,13 +126,14 @@ struct VisionResult {
   uint64_t bytes = 0;
   std::string error;
 };
-VisionResult writeVision(const std::string& path, double rateHz, double duration, Clock::time_point start);
+VisionResult writeVision(const std::string& path, double rateHz, double duration, Clock::time_point start,
+                         recording::CameraCompression compression);
 struct FrameCost {
   double cpuMs = 0, mb = 0;
 };
-FrameCost frameCost(int level, bool viaHdf5 = false);
+FrameCost frameCost(recording::CameraCompression compression, bool viaHdf5 = false);
 // The same for other frames (bench_cameras: frames the recording cameras rendered).
-FrameCost frameCostOf(std::vector<CameraFrame> frames, int level, bool viaHdf5 = false);
+FrameCost frameCostOf(std::vector<CameraFrame> frames, recording::CameraCompression compression, bool viaHdf5 = false);
 // Bytes of `frames` written frames in the peer layout: each image raw, in one gzip-6 stream (the
 // frames cycle through the distinct ones, each compressed once).
 double gzip6FrameBytes(int frames);

@@ -121,10 +121,10 @@ std::vector<Frame>& frames() {
 // mode like a batch file, flushed every 0.5 s of wall time.
 class VisionFile {
  public:
-  explicit VisionFile(const std::string& path, int gzipLevel = 1, bool viaHdf5 = false, int width = kW,
-                      int height = kH)
+  explicit VisionFile(const std::string& path, recording::CameraCompression compression, bool viaHdf5 = false,
+                      int width = kW, int height = kH)
       : file_(path, H5F_ACC_EXCL, H5::FileCreatPropList::DEFAULT, recording::fileAccess(true)),
-        writer_(file_, width, height, gzipLevel, viaHdf5) {
+        writer_(file_, width, height, compression, viaHdf5) {
     if (H5Fstart_swmr_write(file_.getId()) < 0) throw std::runtime_error("H5Fstart_swmr_write failed");
   }
   void write(double time, Frame& f) {
@@ -146,12 +146,13 @@ class VisionFile {
 
 void prepareFrames() { frames(); }
 
-VisionResult writeVision(const std::string& path, double rateHz, double duration, Clock::time_point start) {
+VisionResult writeVision(const std::string& path, double rateHz, double duration, Clock::time_point start,
+                         recording::CameraCompression compression) {
   VisionResult res;
   const double cpu0 = threadCpu();
   try {
     recording::QuietHdf5Errors quiet;
-    VisionFile w(path);
+    VisionFile w(path, compression);
     auto& all = frames();
     const int count = static_cast<int>(std::lround(duration * rateHz));
     auto lastFlush = start;
@@ -184,7 +185,7 @@ VisionResult writeVision(const std::string& path, double rateHz, double duration
 // What a frame costs with another compression: the distinct frames written back to back (not
 // paced) by the same writer; CPU ms and bytes per frame.
 
-FrameCost frameCostOf(std::vector<CameraFrame> all, int level, bool viaHdf5) {
+FrameCost frameCostOf(std::vector<CameraFrame> all, recording::CameraCompression compression, bool viaHdf5) {
   QTemporaryDir dir;
   const std::string path = dir.filePath("f.h5").toStdString();
   FrameCost res;
@@ -192,7 +193,7 @@ FrameCost frameCostOf(std::vector<CameraFrame> all, int level, bool viaHdf5) {
   const double cpu0 = threadCpu();
   try {
     recording::QuietHdf5Errors quiet;
-    VisionFile w(path, level, viaHdf5, all.front().width, all.front().height);
+    VisionFile w(path, compression, viaHdf5, all.front().width, all.front().height);
     for (std::size_t n = 0; n < all.size(); ++n) w.write(double(n), all[n]);
     w.close();
   } catch (const std::exception&) {
@@ -204,7 +205,9 @@ FrameCost frameCostOf(std::vector<CameraFrame> all, int level, bool viaHdf5) {
   return res;
 }
 
-FrameCost frameCost(int level, bool viaHdf5) { return frameCostOf(frames(), level, viaHdf5); }
+FrameCost frameCost(recording::CameraCompression compression, bool viaHdf5) {
+  return frameCostOf(frames(), compression, viaHdf5);
+}
 
 double gzip6FrameBytes(int count) {
   static const std::vector<double> perFrame = [] {

@@ -181,18 +181,21 @@ Figure renderedFramesCpuShare() {
     f.note = "not measured: " + QString::fromStdString(c.error.empty() ? "no frames captured" : c.error);
     return f;
   }
-  const record::FrameCost ours = record::frameCostOf(c.frames, 1), zlib = record::frameCostOf(c.frames, 1, true),
-                          raw = record::frameCostOf(c.frames, 0);
+  using recording::CameraCompression;
+  const record::FrameCost ours = record::frameCostOf(c.frames, recording::kDefaultCameraCompression),
+                          zlib = record::frameCostOf(c.frames, CameraCompression::Deflate, true),
+                          lz4 = record::frameCostOf(c.frames, CameraCompression::Lz4),
+                          raw = record::frameCostOf(c.frames, CameraCompression::None);
   if (ours.cpuMs <= 0) {
     f.note = "not measured: the frames could not be written";
     return f;
   }
   f.value = ours.cpuMs * 10.0 / 1000.0;
-  f.note = QString("CPU of the recorder's camera writer (VisionWriter: shuffle + deflate chunks by libdeflate level 1, "
-                   "H5Dwrite_chunk) per frame x 10 Hz, on %1 full captures (stereo pair, segmentation, depth at "
+  f.note = QString("CPU of the recorder's camera writer (VisionWriter, %12 chunks by H5Dwrite_chunk, the "
+                   "recorder's default) per frame x 10 Hz, on %1 full captures (stereo pair, segmentation, depth at "
                    "%2x%3) that RecordingCameras rendered of the %4, the head camera turned 3 degrees between them, "
                    "written back to back: %5 ms and %6 MB per frame; the peer, HDF5's own shuffle + deflate 1 (zlib) "
-                   "filters, %7 ms and %8 MB (CPU ratio %9); uncompressed %10 ms, %11 MB. Add record_cpu_share_10hz's physics share (~0.02) for a "
+                   "filters, %7 ms and %8 MB (CPU ratio %9); LZ4 %13 ms, %14 MB; uncompressed %10 ms, %11 MB. Add record_cpu_share_10hz's physics share (~0.02) for a "
                    "whole session. Goal <= 0.10 at 10 Hz.")
                .arg(c.frames.size())
                .arg(c.width)
@@ -204,7 +207,10 @@ Figure renderedFramesCpuShare() {
                .arg(zlib.mb, 0, 'f', 3)
                .arg(ours.cpuMs / std::max(zlib.cpuMs, 1e-6), 0, 'f', 2)
                .arg(raw.cpuMs, 0, 'f', 2)
-               .arg(raw.mb, 0, 'f', 3);
+               .arg(raw.mb, 0, 'f', 3)
+               .arg(QString::fromStdString(recording::compressionName(recording::kDefaultCameraCompression)))
+               .arg(lz4.cpuMs, 0, 'f', 2)
+               .arg(lz4.mb, 0, 'f', 3);
   return f;
 }
 

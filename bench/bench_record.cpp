@@ -23,10 +23,13 @@
 // producer measure their own threads with CLOCK_THREAD_CPUTIME_ID.
 #include "RecordBench.h"
 
+#include <map>
+
 namespace fivrs::bench {
 namespace {
 
 using namespace record;
+constexpr recording::CameraCompression kDefaultCameras = recording::kDefaultCameraCompression;
 
 // ---------------------------------------------------------------------------------------------
 // The peer layout: every dataset of the recording as raw little-endian rows, one after the other,
@@ -124,7 +127,7 @@ struct LiveRun {
   double share() const { return (recorderCpu + imageCpu) / simSeconds; }
 };
 
-LiveRun runLive(double imageHz) {
+LiveRun runLive(double imageHz, recording::CameraCompression compression) {
   LiveRun res;
   const Capture& c = capture();
   prepareFrames();  // rendered before anything is timed
@@ -159,7 +162,7 @@ LiveRun runLive(double imageHz) {
     producing = false;
   });
   std::thread vision([&] {
-    res.vision = writeVision(dir.filePath("bench_vision.h5").toStdString(), imageHz, c.seconds, start);
+    res.vision = writeVision(dir.filePath("bench_vision.h5").toStdString(), imageHz, c.seconds, start, compression);
   });
   double recLast = rec0;
   while (producing) {
@@ -213,11 +216,11 @@ uint64_t unflushedBytes() {
   return folderBytes(QString::fromStdString(ro.folder));
 }
 
-const LiveRun& live(int hz) {
-  static std::optional<LiveRun> at10, at30;
-  std::optional<LiveRun>& slot = hz == 10 ? at10 : at30;
-  if (!slot) slot = runLive(hz);
-  return *slot;
+const LiveRun& live(int hz, recording::CameraCompression compression = kDefaultCameras) {
+  static std::map<std::pair<int, recording::CameraCompression>, LiveRun> runs;
+  auto it = runs.find({hz, compression});
+  if (it == runs.end()) it = runs.emplace(std::make_pair(hz, compression), runLive(hz, compression)).first;
+  return it->second;
 }
 
 QString num(double v, int digits = 3) { return QString::number(v, 'g', digits); }
@@ -232,8 +235,21 @@ QString dataLine(const Capture& c) {
       .arg(c.events.size());
 }
 
-Figure cpuShare(int hz) {
-  const LiveRun& r = live(hz);
+// How the frames are compressed, in the figures' notes.
+QString codecLine(recording::CameraCompression c) {
+  switch (c) {
+    case recording::CameraCompression::Deflate:
+      return "shuffle + deflate chunks made by libdeflate level 1 and stored with H5Dwrite_chunk (any HDF5 reader)";
+    case recording::CameraCompression::Lz4:
+      return "shuffle + LZ4 chunks (HDF5 filter 32004) made by liblz4 and stored with H5Dwrite_chunk (readers need "
+             "the LZ4 filter plugin)";
+    case recording::CameraCompression::None: return "uncompressed";
+  }
+  return {};
+}
+
+Figure cpuShare(int hz, recording::CameraCompression compression = kDefaultCameras) {
+  const LiveRun& r = live(hz, compression);
   const Capture& c = capture();
   if (!r.error.empty() || !r.vision.error.empty())
     return {std::nullopt, "core", "lower", QString::fromStdString("not measured: " + r.error + " " + r.vision.error)};
@@ -250,18 +266,20 @@ Figure cpuShare(int hz) {
                   .arg(num(r.simSeconds))
                   .arg(num(r.wall));
   if (hz == 10) {
-    static const FrameCost d1 = frameCost(1), zlib1 = frameCost(1, true), d4 = frameCost(4), d0 = frameCost(0);
-    behind += QString(" Per frame, the distinct frames written back to back by the same writer: the recorder's libdeflate 1 "
+    using recording::CameraCompression;
+    static const FrameCost d1 = frameCost(CameraCompression::Deflate), zlib1 = frameCost(CameraCompression::Deflate, true),
+                           lz4 = frameCost(CameraCompression::Lz4), d0 = frameCost(CameraCompression::None);
+    behind += QString(" Per frame, the distinct frames written back to back by the same writer: libdeflate 1 "
                       "%1 ms CPU, %2 MB; the peer, HDF5's own shuffle + deflate 1 filters (zlib), %3 ms, %4 MB (CPU ratio "
-                      "%5); libdeflate 4 %6 ms, %7 MB; uncompressed %8 ms, %9 MB (raw %10 MB). libdeflate is ~85 % of the "
+                      "%5); LZ4 %6 ms, %7 MB; uncompressed %8 ms, %9 MB (raw %10 MB). libdeflate is ~85 % of its "
                       "image writer's CPU (perf): deflate's floor on these frames.")
                   .arg(num(d1.cpuMs))
                   .arg(num(d1.mb))
                   .arg(num(zlib1.cpuMs))
                   .arg(num(zlib1.mb))
                   .arg(num(d1.cpuMs / zlib1.cpuMs))
-                  .arg(num(d4.cpuMs))
-                  .arg(num(d4.mb))
+                  .arg(num(lz4.cpuMs))
+                  .arg(num(lz4.mb))
                   .arg(num(d0.cpuMs))
                   .arg(num(d0.mb))
                   .arg(num(kW * kH * 13 / 1e6));
@@ -272,7 +290,7 @@ Figure cpuShare(int hz) {
       QString("CPU seconds per second of session (1 = one core) of recording %1 s paced in real time: %2; plus %3 Hz "
               "camera frames (two 640x480 RGB, a 640x480 float32 depth and an RGB segmentation, rendered-looking "
               "synthetic frames), written by the recorder's camera writer (io/recording/VisionWriter: "
-              "/vision_data/continuous_data l_img/r_img/segm/depth/time, one frame per chunk, shuffle + deflate chunks made by libdeflate level 1 and stored with H5Dwrite_chunk) into a SWMR "
+              "/vision_data/continuous_data l_img/r_img/segm/depth/time, one frame per chunk, %15) into a SWMR "
               "file of their own flushed every 0.5 s, in their own thread of the same process. Value = recorder (%4: thread %5 s from "
               "/proc/self/task/<tid>/schedstat + start() %6 s + stop() %7 s) + image writer (%8, "
               "CLOCK_THREAD_CPUTIME_ID, %9 frames, worst frame %10 ms, %11 MB/s on disk). Physics-only "
@@ -291,7 +309,8 @@ Figure cpuShare(int hz) {
           .arg(num(r.vision.bytes / 1e6 / r.simSeconds))
           .arg(r.maxStateBacklog)
           .arg(r.maxRemovalBacklog)
-          .arg(behind);
+          .arg(behind)
+          .arg(codecLine(compression));
   return {r.share(), "core", "lower", note};
 }
 
@@ -326,15 +345,15 @@ Figure sizeRatio() {
   return {double(r.recordingBytes) / double(r.gzipBytes), "ratio", "lower", note};
 }
 
-Figure sizeRatioWithCameras() {
-  const LiveRun& r = live(10);
+Figure sizeRatioWithCameras(recording::CameraCompression compression = kDefaultCameras) {
+  const LiveRun& r = live(10, compression);
   if (!r.error.empty() || r.gzipBytes == 0 || !r.vision.error.empty() || r.vision.written == 0)
     return {std::nullopt, "ratio", "lower", QString::fromStdString("not measured: " + r.error + " " + r.vision.error)};
   const double peerFrames = gzip6FrameBytes(r.vision.written);
   const double ours = double(r.recordingBytes + r.vision.bytes), peer = double(r.gzipBytes) + peerFrames;
   const QString note =
       QString("record_size_ratio_vs_gzip6 with the %1 camera frames of the same 10 Hz run on both sides: ours the "
-              "recorder's files (%2 MB) + the frames' file (%3 MB: shuffle + deflate chunks by libdeflate level 1); the "
+              "recorder's files (%2 MB) + the frames' file (%3 MB: %8); the "
               "peer the physics' gzip-6 stream (%4 MB) + every image raw in one gzip-6 stream (%5 MB). %6 MB vs %7 MB "
               "per simulated minute. The frames are rendered-looking synthetic 640x480 images (RecordCamera.cpp). Goal < 1.")
           .arg(r.vision.written)
@@ -343,7 +362,8 @@ Figure sizeRatioWithCameras() {
           .arg(num(r.gzipBytes / 1e6))
           .arg(num(peerFrames / 1e6))
           .arg(num(ours / r.simSeconds * 60 / 1e6))
-          .arg(num(peer / r.simSeconds * 60 / 1e6));
+          .arg(num(peer / r.simSeconds * 60 / 1e6))
+          .arg(codecLine(compression));
   return {ours / peer, "ratio", "lower", note};
 }
 
@@ -460,6 +480,14 @@ const bool registered = [] {
   new Register("record_cpu_share_30hz", [] { return cpuShare(30); }, Needs::Nothing);
   new Register("record_size_ratio_vs_gzip6", [] { return sizeRatio(); }, Needs::Nothing);
   new Register("record_size_ratio_vs_gzip6_cameras", [] { return sizeRatioWithCameras(); }, Needs::Nothing);
+  // The other camera compression, so the choice stays a measurement.
+  using recording::CameraCompression;
+  static const CameraCompression other =
+      kDefaultCameras == CameraCompression::Lz4 ? CameraCompression::Deflate : CameraCompression::Lz4;
+  static const QString suffix = QString::fromStdString("_" + recording::compressionName(other));
+  new Register("record_cpu_share_10hz" + suffix, [] { return cpuShare(10, other); }, Needs::Nothing);
+  new Register("record_size_ratio_vs_gzip6_cameras" + suffix, [] { return sizeRatioWithCameras(other); },
+               Needs::Nothing);
   new Register("record_replay_load_s_20min", [] { return replayLoad(); }, Needs::Nothing);
   return true;
 }();

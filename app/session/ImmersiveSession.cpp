@@ -152,7 +152,7 @@ bool ImmersiveSession::startDrilling(QString* error) {
   drill_->setRecordGaze(!options_.eyeTracker.isEmpty());
   if (options_.camerasHz > 0) {
     const RecordingCameraOptions cameras;
-    drill_->setRecordCameras(cameras.width, cameras.height);
+    drill_->setRecordCameras(cameras.width, cameras.height, options_.cameraCompression);
   }
   QString why;
   if (!drill_->start(&why)) {

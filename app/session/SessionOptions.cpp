@@ -23,13 +23,18 @@ struct Parser {
   QCommandLineOption burrs{"burrs", "Burr sizes (mm) the trainee may use, e.g. 2,4,6.", "LIST", "1,2,4,6"};
   QCommandLineOption burr{"burr", "Burr mounted at the start, e.g. 4 or 4:diamond.", "MM[:TYPE]", "4:cutting"};
   QCommandLineOption cameras{"cameras", "Record the stereo, segmentation and depth cameras at HZ (0: off).", "HZ", "0"};
+  QCommandLineOption cameraCompression{
+      "camera-compression",
+      "How camera frames are compressed: lz4 (least CPU; readers need HDF5's LZ4 filter), deflate (any HDF5 reader) "
+      "or none.",
+      "CODEC", QString::fromStdString(recording::compressionName(recording::kDefaultCameraCompression))};
 
   Parser() {
     cli.setApplicationDescription("FIVRS immersive drilling session (normally launched by the workstation).");
     cli.addHelpOption();
     cli.addVersionOption();
     for (const QCommandLineOption* o : {&anatomy, &output, &screen, &profile, &record, &participant, &control,
-                                        &eyeTracker, &frames, &duration, &screenshot, &burrs, &burr, &cameras})
+                                        &eyeTracker, &frames, &duration, &screenshot, &burrs, &burr, &cameras, &cameraCompression})
       cli.addOption(*o);
   }
 };
@@ -74,6 +79,7 @@ QStringList SessionOptions::toArguments() const {
   if (durationS > 0) a << "--duration" << QString::number(durationS);
   if (!screenshot.isEmpty()) a << "--screenshot" << screenshot;
   if (camerasHz > 0) a << "--cameras" << QString::number(camerasHz);
+  if (camerasHz > 0) a << "--camera-compression" << QString::fromStdString(recording::compressionName(cameraCompression));
   QStringList sizes;
   for (double s : burrSizesMm) sizes << QString::number(s);
   a << "--burrs" << sizes.join(',');
@@ -129,6 +135,8 @@ std::optional<SessionOptions> parseSessionOptions(const QStringList& arguments, 
   if (!ok || o.camerasHz < 0 || o.camerasHz > 60)
     return fail(QString("--cameras needs a rate from 0 (off) to 60 Hz, not '%1'").arg(p.cli.value(p.cameras)));
   if (o.camerasHz > 0 && o.recordFolder.isEmpty()) return fail("--cameras records into the recording: give --record DIR too");
+  if (!recording::parseCompression(p.cli.value(p.cameraCompression).toStdString(), &o.cameraCompression))
+    return fail(QString("--camera-compression takes lz4, deflate or none, not '%1'").arg(p.cli.value(p.cameraCompression)));
   o.burrSizesMm.clear();
   for (const QString& s : p.cli.value(p.burrs).split(',', Qt::SkipEmptyParts)) {
     const double mm = s.trimmed().toDouble(&ok);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "sim/Burr.h"
+#include "io/recording/CameraCompression.h"
 
 namespace fivrs::session {
 
@@ -27,6 +28,9 @@ struct SessionOptions {
   // Extension: record the extra cameras (stereo pair, segmentation, depth) at this rate into the
   // recording's /vision_data; 0: off. FIVRS recorded at 10 Hz.
   double camerasHz = 0.0;
+  // How the camera frames are compressed (io/recording/ChunkCompressor.h): lz4 costs the least
+  // CPU, deflate makes files every HDF5 reader decodes without a filter plugin.
+  recording::CameraCompression cameraCompression = recording::kDefaultCameraCompression;
   // Extensions beyond INTERFACES.md, used by the workstation's Session dock: the burr sizes the
   // trainee may cycle through, and the burr mounted at the start.
   std::vector<double> burrSizesMm{1.0, 2.0, 4.0, 6.0};

@@ -10,7 +10,8 @@ add_library(fivrs_io_recording STATIC
   Hdf5Column.cpp Hdf5Column.h
   GroupWriters.cpp GroupWriters.h
   GazeWriter.cpp GazeWriter.h
-  VisionWriter.cpp VisionWriter.h ChunkDeflater.cpp ChunkDeflater.h CameraQueue.h
+  VisionWriter.cpp VisionWriter.h CameraCompression.h ChunkCompressor.cpp ChunkCompressor.h ChunkCodecs.cpp ChunkCodecs.h Lz4Filter.cpp Lz4Filter.h
+  CameraQueue.h
   MetadataIo.cpp MetadataIo.h
   RecordingFile.cpp RecordingFile.h
   EventText.cpp EventText.h
@@ -31,8 +32,9 @@ endif()
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
+pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
 target_link_libraries(fivrs_io_recording PUBLIC fivrs_sim fivrs_core Qt6::Core Threads::Threads)
-target_link_libraries(fivrs_io_recording PRIVATE PkgConfig::LIBDEFLATE)
+target_link_libraries(fivrs_io_recording PRIVATE PkgConfig::LIBDEFLATE PkgConfig::LZ4)
 
 # Replaying a recording onto its anatomy needs the readers of every format (fivrs_io).
 add_library(fivrs_io_replay STATIC ReplayCarving.cpp ReplayCarving.h RecordingMetrics.cpp RecordingMetrics.h)

@@ -3,6 +3,8 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "Lz4Filter.h"
+
 namespace fivrs::recording {
 
 QuietHdf5Errors::QuietHdf5Errors() {
@@ -29,6 +31,7 @@ std::string hdf5ErrorText(const H5::Exception& e) {
 }
 
 H5::FileAccPropList fileAccess(bool latest) {
+  registerLz4Filter();  // camera frames may be LZ4 (ChunkCompressor.h)
   H5::FileAccPropList access;
   if (latest) access.setLibverBounds(H5F_LIBVER_LATEST, H5F_LIBVER_LATEST);
   H5Pset_file_locking(access.getId(), true, true);

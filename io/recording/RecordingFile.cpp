@@ -65,7 +65,8 @@ void RecordingFile::create(const RecordingMetadata& meta, int fileIndex, const F
     cameraPoses_ = std::make_unique<PoseWriter>(*file_, kCameraPose, s);
     if (options.gaze) gaze_ = std::make_unique<GazeGroups>(*file_, s);
     if (options.cameraWidth > 0 && options.cameraHeight > 0)
-      vision_ = std::make_unique<VisionWriter>(*file_, options.cameraWidth, options.cameraHeight);
+      vision_ = std::make_unique<VisionWriter>(*file_, options.cameraWidth, options.cameraHeight,
+                                               options.cameraCompression);
     // SWMR writing allows no new objects or attributes afterwards: everything exists by now.
     // Starting it also flushes, so the empty file is complete on disk from here on.
     if (options.swmr) {

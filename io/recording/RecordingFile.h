@@ -36,6 +36,7 @@ struct FileOptions {
   std::size_t reserveBytes = 8u << 20;
   bool gaze = false;  // the /gaze_data groups (a session with an eye tracker)
   int cameraWidth = 0, cameraHeight = 0;  // /vision_data for frames of this size; 0: none
+  CameraCompression cameraCompression = kDefaultCameraCompression;
 };
 
 // The disk (or the file size limit) has no room for the reserve: nothing was written that could

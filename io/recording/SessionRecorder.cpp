@@ -307,6 +307,7 @@ bool SessionRecorder::openFile(double startTime) {
   fileOptions.gaze = options_.gaze;
   fileOptions.cameraWidth = options_.cameraWidth;
   fileOptions.cameraHeight = options_.cameraHeight;
+  fileOptions.cameraCompression = options_.cameraCompression;
   // An index whose file exists belongs to someone else (the id was free at start()): skip it
   // rather than overwrite it.
   for (int attempt = 0; attempt < 1000; ++attempt) {

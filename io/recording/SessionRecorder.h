@@ -22,6 +22,7 @@
 #include <thread>
 #include <vector>
 
+#include "CameraCompression.h"
 #include "CameraQueue.h"
 #include "RecordingMetadata.h"
 #include "StorageLayout.h"
@@ -59,6 +60,7 @@ struct RecorderOptions {
   // The session records its cameras: every file gets /vision_data (VisionWriter.h) for frames of
   // this size, fed through cameraInput(). 0: no cameras.
   int cameraWidth = 0, cameraHeight = 0;
+  CameraCompression cameraCompression = kDefaultCameraCompression;  // ChunkCompressor.h says what each costs
   // Called on the recorder thread (or in start()) with the message lastError() then returns.
   std::function<void(const std::string&)> onError;
 };

@@ -7,9 +7,8 @@
 
 namespace fivrs::recording {
 
-VisionWriter::VisionWriter(H5::H5File& file, int width, int height, int gzipLevel, bool viaHdf5)
-    : width_(width), height_(height), gzip_(gzipLevel) {
-  if (gzip_ > 0 && !viaHdf5) deflater_ = std::make_unique<ChunkDeflater>(gzip_);
+VisionWriter::VisionWriter(H5::H5File& file, int width, int height, CameraCompression compression, bool viaHdf5)
+    : width_(width), height_(height), compressor_(ChunkCompressor::make(compression)), viaHdf5_(viaHdf5) {
   group_ = ensureGroup(file, kVisionGroup);
   left_ = create(group_, "l_img", H5::PredType::NATIVE_UINT8, 3);
   right_ = create(group_, "r_img", H5::PredType::NATIVE_UINT8, 3);
@@ -30,10 +29,7 @@ H5::DataSet VisionWriter::create(H5::Group& g, const char* name, const H5::DataT
   const hsize_t chunk[4] = {1, h, w, channels};
   H5::DSetCreatPropList p;
   p.setChunk(rank, chunk);
-  if (gzip_ > 0) {  // what ChunkDeflater writes; readers decode with these filters
-    p.setShuffle();
-    p.setDeflate(std::min(gzip_, 9));
-  }
+  if (compressor_) compressor_->declare(p);  // what the chunks decode with
   return g.createDataSet(name, type, H5::DataSpace(rank, dims, maxDims), p);
 }
 
@@ -44,8 +40,8 @@ void VisionWriter::append(H5::DataSet& d, const void* data, const H5::DataType& 
   d.extend(n);
   const std::size_t bytes = type.getSize() * h * w * (channels ? channels : 1);
   bytes_ += bytes;
-  if (deflater_) {  // one frame is one chunk
-    const ChunkDeflater::Chunk c = deflater_->compress(data, bytes, type.getSize());
+  if (compressor_ && !viaHdf5_) {  // one frame is one chunk
+    const ChunkCompressor::Chunk c = compressor_->compress(data, bytes, type.getSize());
     if (H5Dwrite_chunk(d.getId(), H5P_DEFAULT, c.filterMask, start, c.bytes, c.data) < 0)
       throw H5::DataSetIException("VisionWriter", "H5Dwrite_chunk failed");
     return;

@@ -54,7 +54,8 @@ class TestSessionOutputs : public QObject {
     QTemporaryDir dir;
     int rc = 0;
     const QByteArray log = runSession({"--output", "hmd", "--frames", "3", "--screenshot", dir.filePath("h.png"),
-                                       "--record", dir.filePath("rec"), "--cameras", "10"}, &rc);
+                                       "--record", dir.filePath("rec"), "--cameras", "10", "--camera-compression", "deflate"},
+                                      &rc);
     QVERIFY2(rc == 0, log.constData());
     QVERIFY2(log.contains("preview"), log.constData());  // Xvfb's screen is not a headset panel: said so
     const QImage img(dir.filePath("h.png"));
@@ -93,6 +94,13 @@ class TestSessionOutputs : public QObject {
     }
     g.openDataSet("depth").getSpace().getSimpleExtentDims(dims);
     QCOMPARE(dims[0], frames);
+    // ... compressed as asked: [shuffle, deflate].
+    const H5::DSetCreatPropList create = g.openDataSet("l_img").getCreatePlist();
+    QCOMPARE(create.getNfilters(), 2);
+    unsigned flags = 0, config = 0;
+    size_t nValues = 0;
+    char name[64];
+    QCOMPARE(create.getFilter(1, flags, nValues, nullptr, sizeof name, name, config), H5Z_FILTER_DEFLATE);
   }
 };
 

@@ -96,6 +96,7 @@ class TestSessionProtocol : public QObject {
     o.burrSizesMm = {2.0, 6.0};
     o.burr = {6.0, fivrs::sim::BurrType::Diamond};
     o.camerasHz = 10;
+    o.cameraCompression = fivrs::recording::CameraCompression::Deflate;
     QString error;
     const auto back = parseSessionOptions(o.toArguments(), &error);
     QVERIFY2(back, qPrintable(error));
@@ -110,6 +111,7 @@ class TestSessionProtocol : public QObject {
     QCOMPARE(back->burrSizesMm, o.burrSizesMm);
     QVERIFY(back->burr == o.burr);
     QCOMPARE(back->camerasHz, 10.0);
+    QVERIFY(back->cameraCompression == fivrs::recording::CameraCompression::Deflate);
   }
 
   void optionErrorsSayWhatToDo() {
@@ -124,6 +126,8 @@ class TestSessionProtocol : public QObject {
         {{"--anatomy", "demo:temporal-bone", "--screen", "-1"}, "screen index"},
         {{"--anatomy", "demo:temporal-bone", "--cameras", "10"}, "--record DIR"},
         {{"--anatomy", "demo:temporal-bone", "--record", "/tmp/r", "--cameras", "500"}, "0 (off) to 60 Hz"},
+        {{"--anatomy", "demo:temporal-bone", "--record", "/tmp/r", "--cameras", "10", "--camera-compression", "zip"},
+         "lz4, deflate or none"},
     };
     for (const auto& [args, expected] : cases) {
       QString error;
@@ -136,6 +140,7 @@ class TestSessionProtocol : public QObject {
     QVERIFY(ok->output == Output::Window);
     QCOMPARE(ok->frames, 20);
     QCOMPARE(ok->participant, QString("anonymous"));
+    QVERIFY(ok->cameraCompression == fivrs::recording::kDefaultCameraCompression);
   }
 
   void hudShowsBurrRecordingAndWarnings() {

@@ -32,6 +32,7 @@ class TestRecording : public QObject {
   void readerErrorsNameTheFile();
   // test_recording_storage.cpp
   void partialChunksWaitForTheirHold();
+  void cameraChunksDecodeExactly_data();
   void cameraChunksDecodeExactly();
   // test_recording_crash.cpp
   void sigkillLosesAtMostOneSecond();

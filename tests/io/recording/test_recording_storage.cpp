@@ -1,6 +1,9 @@
 // How rows and frames are stored: rows of an unfinished chunk wait in memory (through up to 2 commits),
 // the three 1 kHz groups share one time_stamp dataset, and camera frames compressed outside
-// HDF5 (ChunkDeflater + H5Dwrite_chunk) decode exactly through HDF5's own filters.
+// HDF5 (ChunkCompressor: deflate or LZ4, + H5Dwrite_chunk) decode exactly through HDF5's filters
+// (the built-in LZ4 filter here, h5py's and the LZ4 plugin in a python child).
+#include <QFile>
+#include <QProcess>
 #include <QTemporaryDir>
 
 #include <H5Cpp.h>
@@ -102,7 +105,16 @@ void TestRecording::partialChunksWaitForTheirHold() {
   }
 }
 
+void TestRecording::cameraChunksDecodeExactly_data() {
+  QTest::addColumn<int>("compression");
+  QTest::newRow("deflate") << int(recording::CameraCompression::Deflate);
+  QTest::newRow("lz4") << int(recording::CameraCompression::Lz4);
+  QTest::newRow("none") << int(recording::CameraCompression::None);
+}
+
 void TestRecording::cameraChunksDecodeExactly() {
+  QFETCH(int, compression);
+  const auto codec = recording::CameraCompression(compression);
   QTemporaryDir dir;
   const std::string path = dir.filePath("frames.h5").toStdString();
   const int w = 64, h = 48;
@@ -126,6 +138,7 @@ void TestRecording::cameraChunksDecodeExactly() {
     recording::FileOptions o;
     o.cameraWidth = w;
     o.cameraHeight = h;
+    o.cameraCompression = codec;
     recording::RecordingFile file(path, SyntheticSession::metadata(), 0, o);
     for (const CameraFrame& f : frames) QVERIFY(file.add(f));
     file.close();
@@ -138,15 +151,47 @@ void TestRecording::cameraChunksDecodeExactly() {
   const std::size_t rgb = std::size_t(w) * h * 3, px = std::size_t(w) * h;
   QCOMPARE(left.size(), rgb * frames.size());
   QCOMPARE(depth.size(), px * frames.size());
+  QFile expected(dir.filePath("expected.bin"));  // every image's bytes in file order, for h5py
+  QVERIFY(expected.open(QIODevice::WriteOnly));
   for (std::size_t n = 0; n < frames.size(); ++n) {
     QVERIFY(std::equal(frames[n].left.begin(), frames[n].left.end(), left.begin() + long(n * rgb)));
     QVERIFY(std::equal(frames[n].right.begin(), frames[n].right.end(), right.begin() + long(n * rgb)));
     QVERIFY(std::equal(frames[n].segmentation.begin(), frames[n].segmentation.end(), segm.begin() + long(n * rgb)));
     QVERIFY(std::memcmp(frames[n].depthMm.data(), depth.data() + n * px, px * sizeof(float)) == 0);
   }
+  for (const auto* v : {&left, &right, &segm})
+    expected.write(reinterpret_cast<const char*>(v->data()), qint64(v->size()));
+  expected.write(reinterpret_cast<const char*>(depth.data()), qint64(depth.size() * sizeof(float)));
+  expected.close();
   // The compressible images are stored compressed, the noise as it is (the filters skipped).
   H5::H5File f(path, H5F_ACC_RDONLY, H5::FileCreatPropList::DEFAULT, recording::fileAccess(true));
-  QVERIFY(f.openDataSet(g + "segm").getStorageSize() < rgb * frames.size() / 10);
-  QVERIFY(f.openDataSet(g + "depth").getStorageSize() < px * sizeof(float) * frames.size() / 2);
+  const hsize_t segmStored = f.openDataSet(g + "segm").getStorageSize();
+  const hsize_t depthStored = f.openDataSet(g + "depth").getStorageSize();
+  if (codec == recording::CameraCompression::None) {
+    QCOMPARE(segmStored, hsize_t(rgb * frames.size()));
+  } else {
+    QVERIFY(segmStored < rgb * frames.size() / 10);
+    QVERIFY(depthStored < px * sizeof(float) * frames.size() / 2);
+  }
   QCOMPARE(f.openDataSet(g + "l_img").getStorageSize(), hsize_t(rgb * frames.size()));
+  f.close();
+
+  // Another HDF5 reader decodes them: h5py through its own filters (deflate, HDF5's built-in;
+  // LZ4 through Debian's hdf5-filter-plugin, found without configuration).
+  if (QProcess::execute("/usr/bin/python3", {"-c", "import h5py"}) != 0) QSKIP("python3-h5py missing");
+  QProcess py;
+  py.start("/usr/bin/python3", {"-c", QString(R"(
+import h5py, numpy as np, sys
+with h5py.File(sys.argv[1], "r") as h:
+    g = h["%1"]
+    got = b"".join(np.ascontiguousarray(g[n][()]).tobytes() for n in ("l_img", "r_img", "segm", "depth"))
+    print(sorted(g["segm"]._filters))
+sys.exit(0 if got == open(sys.argv[2], "rb").read() else 3)
+)").arg(recording::kVisionGroup),
+                                QString::fromStdString(path), dir.filePath("expected.bin")});
+  QVERIFY(py.waitForFinished(60000));
+  const QString out = QString::fromUtf8(py.readAllStandardOutput() + py.readAllStandardError());
+  QVERIFY2(py.exitCode() == 0, qPrintable("h5py did not read the frames back exactly: " + out));
+  if (codec == recording::CameraCompression::Lz4) QVERIFY2(out.contains("32004"), qPrintable(out));
+  if (codec == recording::CameraCompression::Deflate) QVERIFY2(out.contains("gzip"), qPrintable(out));
 }
