@@ -6,8 +6,8 @@
 namespace fivrs::recording {
 
 enum class CameraCompression { Deflate, Lz4, None };
-// What a session records its cameras with unless told otherwise: LZ4, a quarter of deflate's
-// CPU for a quarter more bytes (VisionWriter.h, io/recording/README.md).
+// What a session records its cameras with unless told otherwise: LZ4, about 30 % of deflate's
+// CPU for about 30 % more bytes (VisionWriter.h, io/recording/README.md).
 constexpr CameraCompression kDefaultCameraCompression = CameraCompression::Lz4;
 // "deflate", "lz4", "none"; parse returns false for another word. Inline: the session's option
 // parser uses them without linking the recorder.
