@@ -118,16 +118,20 @@ ProducerResult produce(sim::SimulationChannel& channel, const Capture& c, int cy
 
 // Camera frames written beside the recording (RecordCamera.cpp): 640x480, as FIVRS recorded.
 constexpr int kW = 640, kH = 480;
-// Renders the synthetic frames (once) before anything is timed.
-void prepareFrames();
 struct VisionResult {
   double cpu = 0, worstFrameMs = 0;
   int written = 0, late = 0;
   uint64_t bytes = 0;
   std::string error;
 };
+// Writes `frames` (cycled through) at `rateHz` from `start` for `duration` s, as the recorder does.
 VisionResult writeVision(const std::string& path, double rateHz, double duration, Clock::time_point start,
-                         recording::CameraCompression compression);
+                         recording::CameraCompression compression, const std::vector<CameraFrame>& frames);
+// The synthetic, full-field frames (rendered once, on the first call).
+const std::vector<CameraFrame>& syntheticFrames();
+// Frames the recording cameras rendered of the demo (bench_cameras.cpp); empty, with *why, when
+// there is no display or the capture failed.
+const std::vector<CameraFrame>& renderedCameraFrames(std::string* why);
 struct FrameCost {
   double cpuMs = 0, mb = 0;
 };

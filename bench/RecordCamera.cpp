@@ -108,7 +108,7 @@ Frame renderFrame(int index) {
   return f;
 }
 
-std::vector<Frame>& frames() {
+const std::vector<Frame>& frames() {
   static std::vector<Frame> all = [] {
     std::vector<Frame> v;
     for (int i = 0; i < 12; ++i) v.push_back(renderFrame(i));
@@ -144,16 +144,18 @@ class VisionFile {
 
 }  // namespace
 
-void prepareFrames() { frames(); }
+const std::vector<CameraFrame>& syntheticFrames() { return frames(); }
 
 VisionResult writeVision(const std::string& path, double rateHz, double duration, Clock::time_point start,
-                         recording::CameraCompression compression) {
+                         recording::CameraCompression compression, const std::vector<CameraFrame>& source) {
   VisionResult res;
+  std::vector<CameraFrame> all = source;  // writable (the frame's time is set), copied before the clock starts
   const double cpu0 = threadCpu();
   try {
     recording::QuietHdf5Errors quiet;
-    VisionFile w(path, compression);
-    auto& all = frames();
+    if (all.empty()) throw std::runtime_error("no frames to write");
+    VisionFile w(path, compression, false, all.front().width, all.front().height);
+
     const int count = static_cast<int>(std::lround(duration * rateHz));
     auto lastFlush = start;
     std::this_thread::sleep_until(start);

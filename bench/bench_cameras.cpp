@@ -214,6 +214,22 @@ Figure renderedFramesCpuShare() {
   return f;
 }
 
+}  // namespace
+
+const std::vector<CameraFrame>& record::renderedCameraFrames(std::string* why) {
+  static const std::vector<CameraFrame> none;
+  Figure f;
+  if (!haveDisplay(&f)) {
+    if (why) *why = f.note.toStdString();
+    return none;
+  }
+  const CameraCosts& c = cameraCosts();
+  if (why) *why = c.error.empty() ? "no frames captured" : c.error;
+  return c.frames;
+}
+
+namespace {
+
 const Register r1("camera_capture_ms", captureMs);
 const Register r2("camera_stereo_pair_ms", stereoPairMs);
 const Register r3("camera_segmentation_depth_ms", segmentationDepthMs);

@@ -3,7 +3,12 @@
 //       session is recorded in real time: 1 kHz poses + forces, removals and events from a real
 //       drilling run, plus two 640x480 RGB images, a depth and a segmentation image per frame at
 //       10 Hz (FIVRS's rate) or 30 Hz. The images go through the recorder's camera writer
-//       (io/recording/VisionWriter) in a thread of their own (RecordCamera.cpp).
+//       (io/recording/VisionWriter) in a thread of their own (RecordCamera.cpp), compressed
+//       the recorder's default way (LZ4); rendered-looking synthetic full-field frames.
+//   record_cpu_share_10hz_rendered, _30hz_rendered: the same with frames the recording cameras
+//       rendered of the demo anatomy (needs a display).
+//   record_cpu_share_10hz_deflate, record_size_ratio_vs_gzip6_cameras_deflate: the same 10 Hz
+//       figures with the other camera compression, so the default stays a measured choice.
 //   record_size_ratio_vs_gzip6: the recorder's bytes per simulated minute over the same data
 //       written plainly (raw little-endian arrays, one gzip-6 stream); physics only.
 //   record_size_ratio_vs_gzip6_cameras: the same with the 10 Hz camera frames on both sides.
@@ -127,10 +132,18 @@ struct LiveRun {
   double share() const { return (recorderCpu + imageCpu) / simSeconds; }
 };
 
-LiveRun runLive(double imageHz, recording::CameraCompression compression) {
+// Which camera frames a live run writes.
+enum class Frames { Synthetic, Rendered };
+
+LiveRun runLive(double imageHz, recording::CameraCompression compression, Frames which) {
   LiveRun res;
   const Capture& c = capture();
-  prepareFrames();  // rendered before anything is timed
+  std::string why;
+  const std::vector<CameraFrame>& frames = which == Frames::Rendered ? renderedCameraFrames(&why) : syntheticFrames();
+  if (frames.empty()) {
+    res.error = "no camera frames: " + why;
+    return res;
+  }
   QTemporaryDir dir;
   sim::ChannelOptions co;
   co.occupancy = false;
@@ -162,7 +175,7 @@ LiveRun runLive(double imageHz, recording::CameraCompression compression) {
     producing = false;
   });
   std::thread vision([&] {
-    res.vision = writeVision(dir.filePath("bench_vision.h5").toStdString(), imageHz, c.seconds, start, compression);
+    res.vision = writeVision(dir.filePath("bench_vision.h5").toStdString(), imageHz, c.seconds, start, compression, frames);
   });
   double recLast = rec0;
   while (producing) {
@@ -216,10 +229,12 @@ uint64_t unflushedBytes() {
   return folderBytes(QString::fromStdString(ro.folder));
 }
 
-const LiveRun& live(int hz, recording::CameraCompression compression = kDefaultCameras) {
-  static std::map<std::pair<int, recording::CameraCompression>, LiveRun> runs;
-  auto it = runs.find({hz, compression});
-  if (it == runs.end()) it = runs.emplace(std::make_pair(hz, compression), runLive(hz, compression)).first;
+const LiveRun& live(int hz, recording::CameraCompression compression = kDefaultCameras,
+                    Frames which = Frames::Synthetic) {
+  static std::map<std::tuple<int, recording::CameraCompression, Frames>, LiveRun> runs;
+  const auto key = std::make_tuple(hz, compression, which);
+  auto it = runs.find(key);
+  if (it == runs.end()) it = runs.emplace(key, runLive(hz, compression, which)).first;
   return it->second;
 }
 
@@ -248,8 +263,8 @@ QString codecLine(recording::CameraCompression c) {
   return {};
 }
 
-Figure cpuShare(int hz, recording::CameraCompression compression = kDefaultCameras) {
-  const LiveRun& r = live(hz, compression);
+Figure cpuShare(int hz, recording::CameraCompression compression = kDefaultCameras, Frames which = Frames::Synthetic) {
+  const LiveRun& r = live(hz, compression, which);
   const Capture& c = capture();
   if (!r.error.empty() || !r.vision.error.empty())
     return {std::nullopt, "core", "lower", QString::fromStdString("not measured: " + r.error + " " + r.vision.error)};
@@ -265,7 +280,7 @@ Figure cpuShare(int hz, recording::CameraCompression compression = kDefaultCamer
                   .arg(r.vision.written)
                   .arg(num(r.simSeconds))
                   .arg(num(r.wall));
-  if (hz == 10) {
+  if (hz == 10 && which == Frames::Synthetic) {
     using recording::CameraCompression;
     static const FrameCost d1 = frameCost(CameraCompression::Deflate), zlib1 = frameCost(CameraCompression::Deflate, true),
                            lz4 = frameCost(CameraCompression::Lz4), d0 = frameCost(CameraCompression::None);
@@ -288,8 +303,7 @@ Figure cpuShare(int hz, recording::CameraCompression compression = kDefaultCamer
     behind += QString(" Recorder dropped %1, errors %2 (%3).").arg(r.stats.dropped).arg(r.stats.errors).arg(QString::fromStdString(r.recorderError));
   const QString note =
       QString("CPU seconds per second of session (1 = one core) of recording %1 s paced in real time: %2; plus %3 Hz "
-              "camera frames (two 640x480 RGB, a 640x480 float32 depth and an RGB segmentation, rendered-looking "
-              "synthetic frames), written by the recorder's camera writer (io/recording/VisionWriter: "
+              "camera frames (two 640x480 RGB, a 640x480 float32 depth and an RGB segmentation, %16), written by the recorder's camera writer (io/recording/VisionWriter: "
               "/vision_data/continuous_data l_img/r_img/segm/depth/time, one frame per chunk, %15) into a SWMR "
               "file of their own flushed every 0.5 s, in their own thread of the same process. Value = recorder (%4: thread %5 s from "
               "/proc/self/task/<tid>/schedstat + start() %6 s + stop() %7 s) + image writer (%8, "
@@ -310,7 +324,9 @@ Figure cpuShare(int hz, recording::CameraCompression compression = kDefaultCamer
           .arg(r.maxStateBacklog)
           .arg(r.maxRemovalBacklog)
           .arg(behind)
-          .arg(codecLine(compression));
+          .arg(codecLine(compression))
+          .arg(which == Frames::Synthetic ? "rendered-looking synthetic full-field frames (RecordCamera.cpp)"
+                                          : "frames the recording cameras rendered of the demo anatomy (bench_cameras.cpp)");
   return {r.share(), "core", "lower", note};
 }
 
@@ -478,6 +494,9 @@ Figure replayLoad() {
 const bool registered = [] {
   new Register("record_cpu_share_10hz", [] { return cpuShare(10); }, Needs::Nothing);
   new Register("record_cpu_share_30hz", [] { return cpuShare(30); }, Needs::Nothing);
+  // The same session with frames the recording cameras rendered (needs a display).
+  new Register("record_cpu_share_10hz_rendered", [] { return cpuShare(10, kDefaultCameras, Frames::Rendered); });
+  new Register("record_cpu_share_30hz_rendered", [] { return cpuShare(30, kDefaultCameras, Frames::Rendered); });
   new Register("record_size_ratio_vs_gzip6", [] { return sizeRatio(); }, Needs::Nothing);
   new Register("record_size_ratio_vs_gzip6_cameras", [] { return sizeRatioWithCameras(); }, Needs::Nothing);
   // The other camera compression, so the choice stays a measurement.
