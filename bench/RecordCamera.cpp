@@ -155,7 +155,6 @@ VisionResult writeVision(const std::string& path, double rateHz, double duration
     recording::QuietHdf5Errors quiet;
     if (all.empty()) throw std::runtime_error("no frames to write");
     VisionFile w(path, compression, false, all.front().width, all.front().height);
-
     const int count = static_cast<int>(std::lround(duration * rateHz));
     auto lastFlush = start;
     std::this_thread::sleep_until(start);

@@ -4,7 +4,6 @@
 #include <lz4.h>
 
 #include <algorithm>
-#include <limits>
 #include <new>
 
 namespace fivrs::recording {

@@ -26,7 +26,8 @@ std::size_t decode(std::size_t nbytes, std::size_t* bufSize, void** buf) {
   if (nbytes < 12) return 0;
   const std::uint64_t original = getBigEndian(in, 8);
   std::uint64_t blockSize = getBigEndian(in + 8, 4);
-  if (original > (std::uint64_t(1) << 40) || (original > 0 && blockSize == 0)) return 0;
+  // LZ4 expands at most ~255:1, so a larger claim is a damaged chunk (and no huge allocation).
+  if (original > 255 * std::uint64_t(nbytes) + 64 || (original > 0 && blockSize == 0)) return 0;
   if (blockSize > original) blockSize = original;
   auto* out = static_cast<unsigned char*>(H5allocate_memory(std::size_t(original ? original : 1), false));
   if (!out) return 0;

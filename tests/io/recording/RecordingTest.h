@@ -34,6 +34,7 @@ class TestRecording : public QObject {
   void partialChunksWaitForTheirHold();
   void cameraChunksDecodeExactly_data();
   void cameraChunksDecodeExactly();
+  void damagedLz4ChunksFailTheRead();
   // test_recording_crash.cpp
   void sigkillLosesAtMostOneSecond();
 };

@@ -13,6 +13,7 @@
 
 #include "RecordingTest.h"
 #include "RecordingTestUtil.h"
+#include "io/recording/ChunkCodecs.h"
 #include "io/recording/Hdf5Util.h"
 #include "io/recording/RecordingFile.h"
 #include "io/recording/RecordingSchema.h"
@@ -194,4 +195,56 @@ sys.exit(0 if got == open(sys.argv[2], "rb").read() else 3)
   QVERIFY2(py.exitCode() == 0, qPrintable("h5py did not read the frames back exactly: " + out));
   if (codec == recording::CameraCompression::Lz4) QVERIFY2(out.contains("32004"), qPrintable(out));
   if (codec == recording::CameraCompression::Deflate) QVERIFY2(out.contains("gzip"), qPrintable(out));
+}
+
+// A damaged LZ4 chunk (a user's broken file) fails that read with an HDF5 error; the process goes
+// on and the other chunks still read.
+void TestRecording::damagedLz4ChunksFailTheRead() {
+  QTemporaryDir dir;
+  const std::string path = dir.filePath("damaged.h5").toStdString();
+  const hsize_t n = 4096;
+  std::vector<uint8_t> good(n);
+  for (hsize_t i = 0; i < n; ++i) good[i] = static_cast<uint8_t>(i / 64);
+  recording::ChunkLz4 codec;
+  const recording::ChunkCompressor::Chunk packed = codec.compress(good.data(), n, 1);
+  QCOMPARE(packed.filterMask, 0u);
+  const std::vector<uint8_t> valid(static_cast<const uint8_t*>(packed.data),
+                                   static_cast<const uint8_t*>(packed.data) + packed.bytes);
+  std::vector<std::vector<uint8_t>> chunks = {valid};
+  chunks.push_back({valid.begin(), valid.begin() + 10});  // shorter than the header
+  chunks.push_back(valid);
+  chunks.back()[3] = 0x7f;  // claims a huge original size
+  chunks.push_back(valid);
+  chunks.back()[15] ^= 0x01;  // the block's compressed size is off by one
+  chunks.push_back(valid);
+  for (std::size_t i = 20; i < chunks.back().size(); i += 7) chunks.back()[i] ^= 0x5a;  // garbled LZ4 data
+  {
+    H5::H5File f(path, H5F_ACC_EXCL, H5::FileCreatPropList::DEFAULT, recording::fileAccess(true));
+    const hsize_t dims[1] = {n * chunks.size()}, chunk[1] = {n};
+    H5::DSetCreatPropList p;
+    p.setChunk(1, chunk);
+    codec.declare(p);
+    H5::DataSet d = f.createDataSet("d", H5::PredType::NATIVE_UINT8, H5::DataSpace(1, dims), p);
+    for (std::size_t c = 0; c < chunks.size(); ++c) {
+      const hsize_t offset[1] = {n * c};
+      QVERIFY(H5Dwrite_chunk(d.getId(), H5P_DEFAULT, 0, offset, chunks[c].size(), chunks[c].data()) >= 0);
+    }
+  }
+  recording::QuietHdf5Errors quiet;
+  H5::H5File f(path, H5F_ACC_RDONLY, H5::FileCreatPropList::DEFAULT, recording::fileAccess(false));
+  H5::DataSet d = f.openDataSet("d");
+  for (std::size_t c = 0; c < chunks.size(); ++c) {
+    std::vector<uint8_t> out(n);
+    const hsize_t start[1] = {n * c}, count[1] = {n};
+    H5::DataSpace fs = d.getSpace();
+    fs.selectHyperslab(H5S_SELECT_SET, count, start);
+    bool failed = false;
+    try {
+      d.read(out.data(), H5::PredType::NATIVE_UINT8, H5::DataSpace(1, count), fs);
+    } catch (const H5::Exception&) {
+      failed = true;
+    }
+    if (c == 0) QVERIFY2(!failed && out == good, "the intact chunk reads back");
+    else QVERIFY2(failed, qPrintable(QString("damaged chunk %1 was read as if intact").arg(c)));
+  }
 }
