@@ -7,6 +7,7 @@
 
 #include "DrillSession.h"
 #include "devices/InputMixer.h"
+#include "vtk_ext/RecordingCameras.h"
 #include "widgets/View3DWidget.h"
 
 namespace fivrs {
@@ -41,11 +42,21 @@ sim::Quat cameraFrame(vtkCamera* camera) {
   return q;
 }
 
-void showDrillIn(View3DWidget* view, DrillSession* session) {
+namespace {
+// What every view shows of the drill: pose, burr, running, warning.
+template <typename Target>
+void drawDrill(Target* target, DrillSession* session) {
   const sim::DrillState& s = session->state();
-  view->setDrill(s.burr.position, s.burr.axis(), s.burrSpec.diameterMm, s.burrSpec.type == sim::BurrType::Diamond,
-                 s.drillOn && s.speed > 0, !session->warningText().isEmpty());
+  target->setDrill(s.burr.position, s.burr.axis(), s.burrSpec.diameterMm, s.burrSpec.type == sim::BurrType::Diamond,
+                   s.drillOn && s.speed > 0, !session->warningText().isEmpty());
+}
+}  // namespace
+
+void showDrillIn(View3DWidget* view, DrillSession* session) {
+  drawDrill(view, session);
   session->mixer()->setMotionFrame(cameraFrame(view->renderer()->GetActiveCamera()));
 }
+
+void showDrillIn(RecordingCameras* cameras, DrillSession* session) { drawDrill(cameras, session); }
 
 }  // namespace fivrs

@@ -10,8 +10,11 @@ namespace fivrs {
 sim::Quat cameraFrame(vtkCamera* camera);
 
 class DrillSession;
+class RecordingCameras;
 class View3DWidget;
 // Draws the session's drill in the view and makes the devices move it the way the view looks.
 void showDrillIn(View3DWidget* view, DrillSession* session);
+// Draws it in the recording cameras' images.
+void showDrillIn(RecordingCameras* cameras, DrillSession* session);
 
 }  // namespace fivrs

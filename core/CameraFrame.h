@@ -6,6 +6,10 @@
 
 namespace fivrs {
 
+// The drill's colour in the segmentation image (no segment's colour unless a segmentation
+// chooses this grey; the gaze analysis then says so).
+inline constexpr std::uint8_t kDrillSegmentationRgb[3] = {128, 128, 128};
+
 struct CameraFrame {
   double time = 0.0;  // session clock (s), the clock of every recorded group
   int width = 0, height = 0;

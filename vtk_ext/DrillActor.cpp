@@ -10,6 +10,8 @@
 #include <vtkSphereSource.h>
 #include <vtkTransform.h>
 
+#include "VolumeScene.h"
+
 namespace fivrs {
 
 namespace {
@@ -90,5 +92,25 @@ void DrillActor::setState(bool running, bool warning) {
 
 void DrillActor::setVisible(bool visible) { assembly_->SetVisibility(visible ? 1 : 0); }
 bool DrillActor::visible() const { return assembly_->GetVisibility() != 0; }
+
+void placeDrill(DrillActor& drill, VolumeScene& scene, const Vec3& tip, const Vec3& axis, double burrDiameterMm,
+                bool diamond, bool running, bool warning) {
+  drill.setBurr(burrDiameterMm, diamond);
+  drill.setPose(tip, axis);
+  drill.setState(running, warning);
+  drill.setVisible(true);
+  ToolShadow shadow;
+  shadow.enabled = true;
+  shadow.tip = tip;
+  shadow.axis = axis;
+  shadow.burrRadius = 0.5 * burrDiameterMm;
+  shadow.shaftRadius = kShaftRadius;
+  scene.setToolShadow(shadow);
+}
+
+void removeDrill(DrillActor& drill, VolumeScene& scene) {
+  drill.setVisible(false);
+  scene.setToolShadow(ToolShadow{});
+}
 
 }  // namespace fivrs

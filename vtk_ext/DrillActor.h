@@ -34,4 +34,11 @@ class DrillActor {
   bool diamond_ = false;
 };
 
+class VolumeScene;
+// Shows `drill` at a pose in `scene` the way every view does: the actor, and the analytic shadow
+// it casts on the anatomy (View3DWidget, RecordingCameras). removeDrill hides both.
+void placeDrill(DrillActor& drill, VolumeScene& scene, const Vec3& tip, const Vec3& axis, double burrDiameterMm,
+                bool diamond, bool running, bool warning);
+void removeDrill(DrillActor& drill, VolumeScene& scene);
+
 }  // namespace fivrs

@@ -107,6 +107,25 @@ RgbImage OffscreenRenderer::grab() {
   return out;
 }
 
+std::vector<float> OffscreenRenderer::grabDepthBuffer() {
+  render();
+  vtkNew<vtkWindowToImageFilter> capture;
+  capture->SetInput(window_);
+  capture->SetInputBufferTypeToZBuffer();
+  capture->ReadFrontBufferOff();
+  capture->ShouldRerenderOff();
+  capture->Update();
+  vtkImageData* img = capture->GetOutput();
+  int dims[3];
+  img->GetDimensions(dims);
+  std::vector<float> out(std::size_t(dims[0]) * dims[1]);
+  const auto* src = static_cast<const float*>(img->GetScalarPointer());
+  for (int y = 0; y < dims[1]; ++y)  // bottom to top, as grab()
+    std::copy(src + std::size_t(dims[1] - 1 - y) * dims[0], src + std::size_t(dims[1] - y) * dims[0],
+              out.begin() + std::ptrdiff_t(y) * dims[0]);
+  return out;
+}
+
 bool OffscreenRenderer::writePng(const std::string& path, std::string* error) {
   const RgbImage frame = grab();
   {

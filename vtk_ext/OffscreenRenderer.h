@@ -46,6 +46,9 @@ class OffscreenRenderer {
   void render();
   // Renders and reads the frame back.
   RgbImage grab();
+  // Renders and reads the depth buffer back: width x height window depths in [0, 1] (1: nothing
+  // drawn), rows top to bottom like grab().
+  std::vector<float> grabDepthBuffer();
   // Renders and writes a PNG; false with *error on failure.
   bool writePng(const std::string& path, std::string* error);
   // Makes the window's GL context current (for uploads outside a render) and waits for the GPU.

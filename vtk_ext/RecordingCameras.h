@@ -4,7 +4,10 @@
 // focal point), and a segmentation camera at the head camera with each surface's exact segment
 // colour and a depth image in mm. Depth is computed on the GPU (the ray caster's first hit along
 // the view axis, packed in 24 bits) and decoded here. All four images come from one offscreen
-// window over its own copy of the scene, which follows the drilling through updateVoxels().
+// window over its own copy of the scene, which follows the drilling through updateVoxels(). The
+// session's drill is in every image: shaded in the stereo pair, kDrillSegmentationRgb in the
+// segmentation image and its distance in the depth image (from the depth buffer of a render of
+// the drill alone), where it is in front of the anatomy.
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -17,6 +20,7 @@ class vtkCamera;
 
 namespace fivrs {
 
+class DrillActor;
 class OffscreenRenderer;
 
 struct RecordingCameraOptions {
@@ -41,6 +45,9 @@ class RecordingCameras {
   void setSettings(const RenderSettings& settings);
   // Drilled voxels: repacked now, uploaded at the next capture (only the box).
   void updateVoxels(const VoxelBox& box);
+  // The drill at its pose (as View3DWidget::setDrill); hidden until set.
+  void setDrill(const Vec3& tip, const Vec3& axis, double burrDiameterMm, bool diamond, bool running, bool warning);
+  void hideDrill();
   // Renders every camera from the head camera's pose and projection (vertical view angle).
   CameraFrame capture(vtkCamera* head, double time);
 
@@ -48,9 +55,14 @@ class RecordingCameras {
   static float decodeDepth(std::uint8_t r, std::uint8_t g, std::uint8_t b, double rangeMm);
 
  private:
+  // Paints the drill, where it is in front of the anatomy, into the segmentation and depth
+  // images the volume made (the camera is the head camera).
+  void addDrillTo(CameraFrame& out, vtkCamera* camera);
+
   RecordingCameraOptions options_;
   RenderSettings settings_;
   std::unique_ptr<OffscreenRenderer> renderer_;
+  std::unique_ptr<DrillActor> drill_;
 };
 
 }  // namespace fivrs

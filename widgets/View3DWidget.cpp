@@ -246,24 +246,13 @@ void View3DWidget::setCrosshairVisible(bool visible) {
 
 void View3DWidget::setDrill(const Vec3& tip, const Vec3& axis, double burrDiameterMm, bool diamond, bool running,
                             bool warning) {
-  drill_->setBurr(burrDiameterMm, diamond);
-  drill_->setPose(tip, axis);
-  drill_->setState(running, warning);
-  drill_->setVisible(true);
-  ToolShadow shadow;
-  shadow.enabled = true;
-  shadow.tip = tip;
-  shadow.axis = axis;
-  shadow.burrRadius = 0.5 * burrDiameterMm;
-  shadow.shaftRadius = 0.5;
-  scene_->setToolShadow(shadow);
+  placeDrill(*drill_, *scene_, tip, axis, burrDiameterMm, diamond, running, warning);
   render();
 }
 
 void View3DWidget::hideDrill() {
   if (!drill_->visible()) return;
-  drill_->setVisible(false);
-  scene_->setToolShadow(ToolShadow{});
+  removeDrill(*drill_, *scene_);
   render();
 }
 

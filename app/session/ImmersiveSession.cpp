@@ -213,6 +213,7 @@ void ImmersiveSession::onFrame() {
 
 void ImmersiveSession::onState() {
   showDrillIn(output_->view(), drill_);
+  if (cameras_) showDrillIn(cameras_.get(), drill_);
   updateHud();
 }
 

@@ -9,6 +9,7 @@
 #include "Hdf5Util.h"
 #include "RecordingFileReader.h"
 #include "RecordingSchema.h"
+#include "core/CameraFrame.h"
 
 namespace fivrs::recording {
 
@@ -182,6 +183,12 @@ SegmentColours segmentColours(const std::vector<SegmentInfo>& segments) {
       for (int k : indices)
         out.notes.push_back("segment '" + segments[std::size_t(k)].name +
                             "' is black, the segmentation camera's background: gaze on it counts as no segment");
+      continue;
+    }
+    if (key == sim::packRgb(kDrillSegmentationRgb[0], kDrillSegmentationRgb[1], kDrillSegmentationRgb[2])) {
+      for (int k : indices)
+        out.notes.push_back("segment '" + segments[std::size_t(k)].name + "' has the drill's colour " + colourText(key) +
+                            " in the segmentation camera: gaze on it counts as no segment");
       continue;
     }
     if (indices.size() > 1) {

@@ -10,6 +10,7 @@
 #include "vtk_ext/OffscreenRenderer.h"
 #include "vtk_ext/RecordingCameras.h"
 #include "RenderTestScene.h"
+#include <cstring>
 #include <set>
 
 using namespace fivrs;
@@ -126,6 +127,56 @@ class TestRecordingCameras : public QObject {
     const std::size_t p = std::size_t(pole.y()) * o.width + pole.x();
     QVERIFY(std::abs(before.depthMm[p] - 183.0) < 1.0);
     QVERIFY2(std::abs(after.depthMm[p] - 209.0) < 1.0, qPrintable(QString::number(after.depthMm[p])));
+  }
+
+  // The drill in every image where it is in front of the anatomy: shaded in the stereo pair, the
+  // drill's grey in the segmentation image, its distance in the depth image; behind the wall it
+  // changes neither.
+  void drillShowsWhereItIsInFront() {
+    const auto scene = test::makeRenderScene(64);
+    RecordingCameraOptions o;
+    o.width = 320;
+    o.height = 240;
+    RecordingCameras cams(o);
+    cams.setDataset(scene);
+    vtkNew<vtkCamera> head;
+    placeHead(head);
+    const CameraFrame bare = cams.capture(head, 0);
+    // A 6 mm burr 140 mm from the camera (its front 137 mm), the shaft to the patient's left.
+    cams.setDrill({15, -60, -10}, {1, 0, 0}, 6.0, false, true, false);
+    const CameraFrame front = cams.capture(head, 0);
+    const QPoint tip = pixelOf(15, -60, -10, o.width, o.height);
+    const std::size_t p = std::size_t(tip.y()) * o.width + tip.x();
+    const std::array<int, 3> grey{kDrillSegmentationRgb[0], kDrillSegmentationRgb[1], kDrillSegmentationRgb[2]};
+    QCOMPARE(rgbAt(front.segmentation, o.width, tip), grey);
+    QVERIFY2(std::abs(front.depthMm[p] - 137.0) < 0.3, qPrintable(QString::number(front.depthMm[p])));
+    QVERIFY(std::abs(bare.depthMm[p] - 209.0) < 0.5);  // the wall without the drill
+    // Only the drill's pixels changed, and they hold its grey and a depth in front of the wall.
+    int drillPixels = 0;
+    for (std::size_t q = 0; q < front.depthMm.size(); ++q) {
+      const bool same = std::memcmp(&front.segmentation[3 * q], &bare.segmentation[3 * q], 3) == 0;
+      if (same) {
+        QCOMPARE(front.depthMm[q], bare.depthMm[q]);
+        continue;
+      }
+      ++drillPixels;
+      QVERIFY(std::memcmp(&front.segmentation[3 * q], kDrillSegmentationRgb, 3) == 0);
+      QVERIFY(front.depthMm[q] > 130.0f && front.depthMm[q] < 145.0f);
+    }
+    // The burr's disc (radius ~ 6.4 px at 140 mm) and the shaft: tens to a few hundred pixels.
+    QVERIFY2(drillPixels > 100 && drillPixels < 2000, qPrintable(QString::number(drillPixels)));
+    long stereoChange = 0;
+    for (std::size_t q = 0; q < front.left.size(); ++q) stereoChange += front.left[q] != bare.left[q];
+    QVERIFY2(stereoChange > 3 * 100, qPrintable(QString::number(stereoChange)));
+
+    // Behind the wall (its front face is 209 mm away): hidden in the segmentation and depth images.
+    cams.setDrill({0, 40, -10}, {0, 1, 0}, 6.0, false, true, false);  // the handpiece further back
+    const CameraFrame behind = cams.capture(head, 0);
+    QVERIFY(behind.segmentation == bare.segmentation);
+    QVERIFY(behind.depthMm == bare.depthMm);
+    cams.hideDrill();
+    const CameraFrame hidden = cams.capture(head, 0);
+    QVERIFY(hidden.segmentation == bare.segmentation);
   }
 
   void depthPackingRoundTrips() {

@@ -26,6 +26,7 @@
 #include <thread>
 
 #include "SyntheticSession.h"
+#include "core/CameraFrame.h"
 #include "io/recording/GazeSegmentation.h"
 #include "io/recording/Hdf5Util.h"
 #include "io/recording/RecordingFileReader.h"
@@ -293,6 +294,12 @@ class TestGazeSegments : public QObject {
     const recording::SegmentColours black = recording::segmentColours({{1, 0, "Soot", {0, 0, 0}, false}});
     QVERIFY(black.lookup.empty());
     QCOMPARE(black.notes.size(), std::size_t(1));
+    // Nor is one of the drill's grey: those pixels are the drill.
+    const double grey = kDrillSegmentationRgb[0] / 255.0;
+    const recording::SegmentColours drill = recording::segmentColours({{1, 0, "Steel", {grey, grey, grey}, false}});
+    QVERIFY(drill.lookup.empty());
+    QCOMPARE(drill.notes.size(), std::size_t(1));
+    QVERIFY2(QString::fromStdString(drill.notes[0]).contains("drill's colour"), drill.notes[0].c_str());
   }
 
   void segmentationCameraOff() {
