@@ -96,10 +96,15 @@ const CameraCosts& cameraCosts() {
   res.renderer = glRenderer(view);
   vtkCamera* head = view.renderer()->GetActiveCamera();
 
+  // The drill as in a session: a 4 mm burr between the head camera and the anatomy, handle up.
+  const Vec3 centre = g.indexToPhysical({0.5 * (g.dims[0] - 1), 0.5 * (g.dims[1] - 1), 0.5 * (g.dims[2] - 1)});
+  Vec3 tip;
+  for (int a = 0; a < 3; ++a) tip[a] = centre[a] + 0.3 * (head->GetPosition()[a] - centre[a]);
   RecordingCameras capture(full), stereo(stereoOnly), segDepth(segOnly);
   for (RecordingCameras* c : {&capture, &stereo, &segDepth}) {
     c->setDataset(dataset);
     c->setSettings(settings);
+    c->setDrill(tip, {0, 0, 1}, 4.0, false, true, false);
   }
   std::vector<std::function<void()>> work = {
       [&] { capture.capture(head, 0.0); },
@@ -128,7 +133,7 @@ const CameraCosts& cameraCosts() {
 
 QString note(const CameraCosts& c, const QString& what) {
   return QString("%1; %2 at %3x%4 on %5 (RecordingCameras as the session uses it, head camera = the view's "
-                 "default anterior camera); medians of %6 interleaved rounds: full capture %7 ms, stereo pair "
+                 "default anterior camera, a 4 mm burr between it and the anatomy); medians of %6 interleaved rounds: full capture %7 ms, stereo pair "
                  "only %8 ms, segmentation + depth only %9 ms, one view frame (OffscreenRenderer::render, no "
                  "readback) %10 ms")
       .arg(what, c.anatomy).arg(c.width).arg(c.height).arg(c.renderer).arg(kRounds)
