@@ -76,7 +76,21 @@ SessionDock::SessionDock(Document* document, SessionSupervisor* supervisor, QWid
   cameras_ = new QCheckBox(tr("Record the cameras at 10 Hz (stereo pair, segmentation, depth)"));
   cameras_->setToolTip(tr("Rendered offscreen into the recording's vision_data: costs frame rate on a slow GPU"));
   form->addRow(QString(), cameras_);
+  cameraCompression_ = new QComboBox;
+  for (recording::CameraCompression c : {recording::CameraCompression::Lz4, recording::CameraCompression::Deflate}) {
+    const bool lz4 = c == recording::CameraCompression::Lz4;
+    cameraCompression_->addItem(lz4 ? tr("LZ4: least CPU (readers need HDF5's LZ4 filter)")
+                                    : tr("Deflate: any HDF5 reader, ~3.5x the CPU"),
+                                QString::fromStdString(recording::compressionName(c)));
+  }
+  cameraCompression_->setCurrentIndex(
+      cameraCompression_->findData(QString::fromStdString(recording::compressionName(recording::kDefaultCameraCompression))));
+  cameraCompression_->setEnabled(false);
+  form->addRow(tr("Camera frames"), cameraCompression_);
   connect(record_, &QCheckBox::toggled, cameras_, &QCheckBox::setEnabled);
+  auto cameraChoices = [this] { cameraCompression_->setEnabled(record_->isChecked() && cameras_->isChecked()); };
+  connect(record_, &QCheckBox::toggled, this, cameraChoices);
+  connect(cameras_, &QCheckBox::toggled, this, cameraChoices);
   eyeTracker_ = new QLineEdit;
   eyeTracker_->setPlaceholderText(tr("none, or pupil://127.0.0.1:50020"));
   form->addRow(tr("Eye tracker"), eyeTracker_);
@@ -213,6 +227,7 @@ std::optional<session::SessionOptions> SessionDock::options(QString* error) cons
     if (folder_->text().trimmed().isEmpty()) return fail(tr("Choose a recording folder, or untick Record."));
     o.recordFolder = folder_->text().trimmed();
     if (cameras_->isChecked()) o.camerasHz = 10.0;
+    recording::parseCompression(cameraCompression_->currentData().toString().toStdString(), &o.cameraCompression);
   }
   o.eyeTracker = eyeTracker_->text().trimmed();
   return o;

@@ -40,6 +40,8 @@ class SessionDock : public QWidget {
   QLineEdit* participant() const { return participant_; }
   QLineEdit* recordFolder() const { return folder_; }
   QComboBox* output() const { return output_; }
+  QCheckBox* recordCameras() const { return cameras_; }
+  QComboBox* cameraCompression() const { return cameraCompression_; }
   QComboBox* burr() const { return startBurr_; }
 
  private:
@@ -62,6 +64,7 @@ class SessionDock : public QWidget {
   QComboBox* profile_;
   QCheckBox* record_;
   QCheckBox* cameras_;
+  QComboBox* cameraCompression_;
   QLineEdit* folder_;
   QLineEdit* eyeTracker_;
   QPushButton* start_;

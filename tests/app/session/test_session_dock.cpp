@@ -44,6 +44,16 @@ class TestSessionDock : public QObject {
     QVERIFY(o->output == session::Output::Hmd);
     QCOMPARE(o->recordFolder, dir.filePath("rec"));
     QCOMPARE(o->profilePath, QString("vive-pro"));
+    QCOMPARE(o->camerasHz, 0.0);
+    QVERIFY(!dock.cameraCompression()->isEnabled());  // only with the cameras recorded
+    dock.recordCameras()->setChecked(true);
+    QVERIFY(dock.cameraCompression()->isEnabled());
+    dock.cameraCompression()->setCurrentIndex(dock.cameraCompression()->findData("deflate"));
+    const auto withCameras = dock.options(&error);
+    QVERIFY2(withCameras, qPrintable(error));
+    QCOMPARE(withCameras->camerasHz, 10.0);
+    QVERIFY(withCameras->cameraCompression == recording::CameraCompression::Deflate);
+    QVERIFY(withCameras->toArguments().join(' ').contains("--camera-compression deflate"));
     // Built in memory: handed over as a Slicer segmentation that loads with the same segments.
     QVERIFY(o->anatomy.endsWith(".seg.nrrd"));
     const LoadResult back = loadDataSource(o->anatomy.toStdString());
