@@ -84,46 +84,44 @@ void OffscreenRenderer::finish() {
   glFinish();
 }
 
-RgbImage OffscreenRenderer::grab() {
-  render();
+namespace {
+// The window's back buffer (colour or depth) as rows top to bottom, `channels` values per pixel.
+template <typename T>
+std::vector<T> readRowsTopDown(vtkRenderWindow* window, bool depth, int channels, int* width, int* height) {
   vtkNew<vtkWindowToImageFilter> capture;
-  capture->SetInput(window_);
-  capture->SetInputBufferTypeToRGB();
+  capture->SetInput(window);
+  if (depth) capture->SetInputBufferTypeToZBuffer();
+  else capture->SetInputBufferTypeToRGB();
   capture->ReadFrontBufferOff();
   capture->ShouldRerenderOff();
   capture->Update();
   vtkImageData* img = capture->GetOutput();
   int dims[3];
   img->GetDimensions(dims);
-  RgbImage out;
-  out.width = dims[0];
-  out.height = dims[1];
-  out.rgb.resize(std::size_t(dims[0]) * dims[1] * 3);
-  const auto* src = static_cast<const std::uint8_t*>(img->GetScalarPointer());
+  *width = dims[0];
+  *height = dims[1];
+  const std::size_t row = std::size_t(dims[0]) * channels;
+  std::vector<T> out(row * dims[1]);
+  const auto* src = static_cast<const T*>(img->GetScalarPointer());
   // VTK's rows run bottom to top.
   for (int y = 0; y < dims[1]; ++y)
-    std::copy(src + std::size_t(dims[1] - 1 - y) * dims[0] * 3, src + std::size_t(dims[1] - y) * dims[0] * 3,
-              out.rgb.begin() + std::size_t(y) * dims[0] * 3);
+    std::copy(src + std::size_t(dims[1] - 1 - y) * row, src + std::size_t(dims[1] - y) * row,
+              out.begin() + std::ptrdiff_t(std::size_t(y) * row));
+  return out;
+}
+}  // namespace
+
+RgbImage OffscreenRenderer::grab() {
+  render();
+  RgbImage out;
+  out.rgb = readRowsTopDown<std::uint8_t>(window_, false, 3, &out.width, &out.height);
   return out;
 }
 
 std::vector<float> OffscreenRenderer::grabDepthBuffer() {
   render();
-  vtkNew<vtkWindowToImageFilter> capture;
-  capture->SetInput(window_);
-  capture->SetInputBufferTypeToZBuffer();
-  capture->ReadFrontBufferOff();
-  capture->ShouldRerenderOff();
-  capture->Update();
-  vtkImageData* img = capture->GetOutput();
-  int dims[3];
-  img->GetDimensions(dims);
-  std::vector<float> out(std::size_t(dims[0]) * dims[1]);
-  const auto* src = static_cast<const float*>(img->GetScalarPointer());
-  for (int y = 0; y < dims[1]; ++y)  // bottom to top, as grab()
-    std::copy(src + std::size_t(dims[1] - 1 - y) * dims[0], src + std::size_t(dims[1] - y) * dims[0],
-              out.begin() + std::ptrdiff_t(y) * dims[0]);
-  return out;
+  int w = 0, h = 0;
+  return readRowsTopDown<float>(window_, true, 1, &w, &h);
 }
 
 bool OffscreenRenderer::writePng(const std::string& path, std::string* error) {

@@ -133,12 +133,11 @@ class TestRecordingCameras : public QObject {
   // drill's grey in the segmentation image, its distance in the depth image; behind the wall it
   // changes neither.
   void drillShowsWhereItIsInFront() {
-    const auto scene = test::makeRenderScene(64);
     RecordingCameraOptions o;
     o.width = 320;
     o.height = 240;
     RecordingCameras cams(o);
-    cams.setDataset(scene);
+    cams.setDataset(test::makeRenderScene(64));
     vtkNew<vtkCamera> head;
     placeHead(head);
     const CameraFrame bare = cams.capture(head, 0);
