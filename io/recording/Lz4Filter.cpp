@@ -76,7 +76,10 @@ size_t lz4Filter(unsigned int flags, size_t, const unsigned int[], size_t nbytes
 
 bool registerLz4Filter() {
   static const bool registered = [] {
-    static const H5Z_class2_t filterClass = {H5Z_CLASS_T_VERS, ChunkLz4::kFilterId, 1, 1, "lz4 (fivrs, built in)",
+    // The name goes into the datasets' filter pipeline, where readers (h5dump) show it: it says
+    // where the filter comes from.
+    static const H5Z_class2_t filterClass = {H5Z_CLASS_T_VERS, ChunkLz4::kFilterId, 1, 1,
+                                             "HDF5 lz4 filter; see https://github.com/HDFGroup/hdf5_plugins",
                                              nullptr, nullptr, lz4Filter};
     return H5Zregister(&filterClass) >= 0;
   }();
