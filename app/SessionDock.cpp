@@ -77,14 +77,14 @@ SessionDock::SessionDock(Document* document, SessionSupervisor* supervisor, QWid
   cameras_->setToolTip(tr("Rendered offscreen into the recording's vision_data: costs frame rate on a slow GPU"));
   form->addRow(QString(), cameras_);
   cameraCompression_ = new QComboBox;
-  for (recording::CameraCompression c : {recording::CameraCompression::Lz4, recording::CameraCompression::Deflate}) {
-    const bool lz4 = c == recording::CameraCompression::Lz4;
-    cameraCompression_->addItem(lz4 ? tr("LZ4: least CPU (readers need HDF5's LZ4 filter)")
-                                    : tr("Deflate: any HDF5 reader, ~3.5x the CPU"),
-                                QString::fromStdString(recording::compressionName(c)));
-  }
-  cameraCompression_->setCurrentIndex(
-      cameraCompression_->findData(QString::fromStdString(recording::compressionName(recording::kDefaultCameraCompression))));
+  const auto codecName = [](recording::CameraCompression c) {
+    return QString::fromStdString(recording::compressionName(c));
+  };
+  cameraCompression_->addItem(tr("LZ4: least CPU (readers need HDF5's LZ4 filter)"),
+                              codecName(recording::CameraCompression::Lz4));
+  cameraCompression_->addItem(tr("Deflate: any HDF5 reader, ~3.5x the CPU"),
+                              codecName(recording::CameraCompression::Deflate));
+  cameraCompression_->setCurrentIndex(cameraCompression_->findData(codecName(recording::kDefaultCameraCompression)));
   cameraCompression_->setEnabled(false);
   form->addRow(tr("Camera frames"), cameraCompression_);
   connect(record_, &QCheckBox::toggled, cameras_, &QCheckBox::setEnabled);

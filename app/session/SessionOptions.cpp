@@ -78,8 +78,9 @@ QStringList SessionOptions::toArguments() const {
   if (frames > 0) a << "--frames" << QString::number(frames);
   if (durationS > 0) a << "--duration" << QString::number(durationS);
   if (!screenshot.isEmpty()) a << "--screenshot" << screenshot;
-  if (camerasHz > 0) a << "--cameras" << QString::number(camerasHz);
-  if (camerasHz > 0) a << "--camera-compression" << QString::fromStdString(recording::compressionName(cameraCompression));
+  if (camerasHz > 0)
+    a << "--cameras" << QString::number(camerasHz) << "--camera-compression"
+      << QString::fromStdString(recording::compressionName(cameraCompression));
   QStringList sizes;
   for (double s : burrSizesMm) sizes << QString::number(s);
   a << "--burrs" << sizes.join(',');
