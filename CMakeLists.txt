@@ -35,9 +35,13 @@ set(FIVRS_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 # ../shared/data beside the project: tests and benchmarks read the real files from there.
 get_filename_component(FIVRS_SHARED_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data" ABSOLUTE)
 
+include(cmake/FivrsModule.cmake)
+# Lowest layer first (ARCHITECTURE.md has the dependency table; CI checks it).
 add_subdirectory(core)
-add_subdirectory(io)
+add_subdirectory(model)
+add_subdirectory(render)
 add_subdirectory(sim)
+add_subdirectory(io)
 add_subdirectory(devices)
 add_subdirectory(plugins)
 add_subdirectory(vtk_ext)

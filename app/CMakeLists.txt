@@ -1,7 +1,5 @@
 # The fronts: thin mains on the shared libraries.
-add_executable(fivrs-cli cli/main.cpp cli/RenderCommand.cpp cli/DrillCommand.cpp cli/ReplayCommand.cpp cli/MetricsCommand.cpp)
-target_link_libraries(fivrs-cli PRIVATE fivrs_io fivrs_sim fivrs_io_replay nlohmann_json::nlohmann_json)
-target_link_libraries(fivrs-cli PRIVATE fivrs_vtk)
+add_subdirectory(cli)
 
 # The drill sound plays through Qt Multimedia (PulseAudio on Linux); no device is fine at run time.
 find_package(Qt6 6.4 REQUIRED COMPONENTS Multimedia)
@@ -23,7 +21,8 @@ add_library(fivrs_app STATIC
   ReplayCarver.cpp ReplayCarver.h ReplayModel.cpp ReplayModel.h ForcePlot.cpp ForcePlot.h
   RecordingsDock.cpp RecordingsDock.h RecordingsDockOpen.cpp
   SessionSupervisor.cpp SessionSupervisor.h SessionDock.cpp SessionDock.h)
-target_link_libraries(fivrs_app PUBLIC fivrs_io fivrs_widgets fivrs_sim fivrs_devices fivrs_io_replay Qt6::Multimedia)
+fivrs_module_headers(fivrs_app app)
+target_link_libraries(fivrs_app PUBLIC fivrs_io fivrs_model fivrs_widgets fivrs_sim fivrs_sim_metrics fivrs_devices fivrs_io_replay Qt6::Multimedia)
 target_link_libraries(fivrs_app PUBLIC Qt6::Charts)
 target_compile_definitions(fivrs_app PRIVATE
   FIVRS_VERSION="${PROJECT_VERSION}"
@@ -37,7 +36,8 @@ find_package(Qt6 6.4 REQUIRED COMPONENTS Network)
 add_library(fivrs_session_control STATIC
   session/ControlProtocol.cpp session/ControlProtocol.h session/ControlChannel.cpp session/ControlChannel.h
   session/SessionOptions.cpp session/SessionOptions.h)
-target_link_libraries(fivrs_session_control PUBLIC Qt6::Core Qt6::Network fivrs_sim)
+fivrs_module_headers(fivrs_session_control app/session)
+target_link_libraries(fivrs_session_control PUBLIC Qt6::Core Qt6::Network fivrs_sim_streams fivrs_io_recording)
 target_link_libraries(fivrs_app PUBLIC fivrs_session_control)
 
 # fivrs-session: the immersive session process on the same drilling, rendering and recording code.

@@ -1,7 +1,7 @@
 #pragma once
 // The camera's frame (x right, y up, z towards the viewer) as a quaternion in LPS, so the
 // keyboard and SpaceMouse move the drill the way the 3D view looks; and the drill drawn in a view.
-#include "sim/Pose.h"
+#include "sim/streams/Pose.h"
 
 class vtkCamera;
 

@@ -13,7 +13,7 @@
 #include <QVBoxLayout>
 #include <map>
 
-#include "core/Document.h"
+#include "model/Document.h"
 #include "core/SliceImager.h"
 
 namespace fivrs {

@@ -9,15 +9,15 @@
 #include <limits>
 
 #include "DrillSoundPlayer.h"
-#include "core/Document.h"
+#include "model/Document.h"
 #include "devices/HapticDevice.h"
 #include "io/recording/RecordingMetadata.h"
-#include "io/recording/ReplayCarving.h"
+#include "io/replay/ReplayCarving.h"
 #include "io/recording/SessionRecorder.h"
 #include "devices/InputMixer.h"
 #include "sim/DrillSimulation.h"
 #include "sim/OccupancyMirror.h"
-#include "sim/SimulationChannel.h"
+#include "sim/streams/SimulationChannel.h"
 #include "sim/SimulationThread.h"
 
 namespace fivrs {

@@ -15,10 +15,10 @@
 #include "core/CameraFrame.h"
 #include "core/Dataset.h"
 #include "io/recording/CameraCompression.h"
-#include "sim/DrillInput.h"
+#include "sim/streams/DrillInput.h"
 #include "sim/DrillParameters.h"
-#include "sim/LatestValue.h"
-#include "sim/SimulationOutput.h"
+#include "sim/streams/LatestValue.h"
+#include "sim/streams/SimulationOutput.h"
 
 namespace fivrs {
 

@@ -17,10 +17,11 @@
 #include "DicomBrowserDock.h"
 #include "RecordingsDock.h"
 #include "devices/KeyboardMouseDevice.h"
-#include "core/Document.h"
+#include "model/Document.h"
 #include "core/SegmentationResampler.h"
 #include "io/DataSource.h"
 #include "io/DatasetWriter.h"
+#include "io/FileFormats.h"
 #include "widgets/DataPanel.h"
 #include "widgets/RenderingPanel.h"
 #include "widgets/SegmentsPanel.h"
@@ -157,7 +158,7 @@ void MainWindow::buildMenus() {
   rebuildRecentMenu();
   file->addAction(tr("Open segmentation for this &volume..."), this, [this] {
     const QString path = QFileDialog::getOpenFileName(this, tr("Segmentation for the current volume"), QString(),
-                                                      tr("Segmentations (*.seg.nrrd *.nrrd *.yaml);;All files (*)"));
+                                                      tr("Segmentations (%1);;All files (*)").arg(QString::fromStdString(readablePatterns(true))));
     QString error;
     if (!path.isEmpty() && !openSegmentationForActive(path, &error)) QMessageBox::warning(this, tr("Open segmentation"), error);
   });
@@ -211,7 +212,7 @@ void MainWindow::wireViews() {
     view3D_->updateSegmentAppearance();
     view3D_->render();
   });
-  doc->crosshair.observe([this](const Vec3& p) {
+  crosshairSubscription_ = doc->crosshair.observe([this](const Vec3& p) {
     view3D_->setCrosshair(p);
     view3D_->render();
   });
@@ -257,7 +258,7 @@ bool MainWindow::acceptLoad(const QString& path, const LoadResult& result, doubl
 void MainWindow::openWithDialog() {
   const QString path = QFileDialog::getOpenFileName(
       this, tr("Open scan or segmentation"), QString(),
-      tr("Scans (*.nrrd *.nhdr *.seg.nrrd *.nii *.nii.gz *.yaml *.dcm DICOMDIR);;All files (*)"));
+      tr("Scans (%1);;All files (*)").arg(QString::fromStdString(readablePatterns())));
   if (path.isEmpty()) return;
   openPathInBackground(path);
 }
@@ -307,7 +308,7 @@ void MainWindow::saveSegmentationWithDialog() {
   }
   QString filter;
   const QString path = QFileDialog::getSaveFileName(this, tr("Save segmentation"), QString::fromStdString(d->name) + ".seg.nrrd",
-                                                    tr("3D Slicer segmentation (*.seg.nrrd);;FIVRS/AMBF volume (*.yaml)"), &filter);
+                                                    QString::fromStdString(writeFilters(FormatContents::Segmentation)), &filter);
   if (path.isEmpty()) return;
   QString error;
   if (!saveSegmentation(path, &error)) QMessageBox::warning(this, tr("Save segmentation"), error);

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "core/SliceImager.h"
+#include "core/Property.h"
 
 class QDockWidget;
 class QMenu;
@@ -116,6 +117,7 @@ class MainWindow : public QMainWindow {
   QByteArray defaultState_;
   bool layoutRestored_ = false;
   bool defaultSizesApplied_ = false;
+  Subscription crosshairSubscription_;  // last: ends before the views it updates
 };
 
 }  // namespace fivrs

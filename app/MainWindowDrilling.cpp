@@ -12,7 +12,7 @@
 
 #include "CameraFrame.h"
 #include "DrillDock.h"
-#include "core/Document.h"
+#include "model/Document.h"
 #include "DrillSession.h"
 #include "DrillSoundPlayer.h"
 #include "MetricsDock.h"
@@ -21,7 +21,7 @@
 #include "RunResponsively.h"
 #include "SessionDock.h"
 #include "SessionSupervisor.h"
-#include "io/recording/RecordingMetrics.h"
+#include "io/replay/RecordingMetrics.h"
 #include "io/recording/SessionReader.h"
 #include "MainWindow.h"
 #include "devices/DeviceMonitor.h"

@@ -9,7 +9,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "sim/MotionAnalysis.h"
+#include "sim/metrics/MotionAnalysis.h"
 
 namespace fivrs::metrics_charts {
 

@@ -8,7 +8,7 @@
 #include <functional>
 #include <vector>
 
-#include "sim/SessionMetrics.h"
+#include "sim/metrics/SessionMetrics.h"
 
 class QChart;
 

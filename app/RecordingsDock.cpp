@@ -24,8 +24,8 @@
 
 #include "ForcePlot.h"
 #include "ReplayModel.h"
-#include "core/Document.h"
-#include "sim/Burr.h"
+#include "model/Document.h"
+#include "sim/streams/Burr.h"
 #include "widgets/View3DWidget.h"
 
 namespace fivrs {

@@ -7,8 +7,8 @@
 #include "RecordingsDock.h"
 #include "RunResponsively.h"
 #include "ReplayModel.h"
-#include "core/Document.h"
-#include "io/recording/ReplayCarving.h"
+#include "model/Document.h"
+#include "io/replay/ReplayCarving.h"
 #include "io/recording/SessionReader.h"
 
 namespace fivrs {

@@ -6,7 +6,7 @@
 #include <set>
 #include <stdexcept>
 
-#include "io/recording/ReplayCarving.h"
+#include "io/replay/ReplayCarving.h"
 #include "io/recording/SessionReader.h"
 
 namespace fivrs {

@@ -18,10 +18,10 @@
 #include <cmath>
 
 #include "SessionSupervisor.h"
-#include "session/ControlProtocol.h"
-#include "core/Document.h"
+#include "app/session/ControlProtocol.h"
+#include "model/Document.h"
 #include "io/DatasetWriter.h"
-#include "sim/Burr.h"
+#include "sim/streams/Burr.h"
 
 namespace fivrs {
 

@@ -6,7 +6,7 @@
 // hang is reported here and the session can be started again. A thin view on SessionSupervisor.
 #include <QWidget>
 
-#include "session/SessionOptions.h"
+#include "app/session/SessionOptions.h"
 
 class QCheckBox;
 class QComboBox;

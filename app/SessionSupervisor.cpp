@@ -13,7 +13,7 @@
 
 #include "io/recording/RecordingFileReader.h"
 #include "io/recording/SessionReader.h"
-#include "session/ControlChannel.h"
+#include "app/session/ControlChannel.h"
 
 namespace fivrs {
 

@@ -13,7 +13,7 @@
 #include <QTimer>
 #include <limits>
 
-#include "session/SessionOptions.h"
+#include "app/session/SessionOptions.h"
 
 class QLocalServer;
 

@@ -4,7 +4,7 @@
 #include <QPainter>
 
 #include "Benchmark.h"
-#include "core/Document.h"
+#include "model/Document.h"
 #include "widgets/SliceView.h"
 
 namespace fivrs::bench {

@@ -1,5 +1,5 @@
 # Input devices for drilling: keyboard, SpaceMouse, foot pedals, haptic devices, hot-plug, and the
-# mixer that turns them into sim::DrillInput. Qt Core/Gui only: no widgets, no VTK.
+# mixer that turns them into sim::DrillInput (sim/streams). Qt Core/Gui only: no widgets, no VTK.
 find_package(PkgConfig REQUIRED)
 # hidraw reads next to the kernel's drivers (a keyboard-style pedal keeps working as a keyboard);
 # the libusb backend would detach them. Either works with the code.
@@ -26,6 +26,7 @@ add_library(fivrs_devices STATIC
   UsbHotplug.cpp UsbHotplug.h
   DeviceMonitor.cpp DeviceMonitor.h
   DevicesModel.cpp DevicesModel.h)
+fivrs_module_headers(fivrs_devices devices)
 target_link_libraries(fivrs_devices
-  PUBLIC fivrs_sim Qt6::Core Qt6::Gui
+  PUBLIC fivrs_sim_streams Qt6::Core Qt6::Gui
   PRIVATE PkgConfig::HIDAPI PkgConfig::LIBUSB)

@@ -5,7 +5,7 @@
 // lost between two ticks and never repeats.
 #include <cstdint>
 
-#include "sim/Pose.h"
+#include "sim/streams/Pose.h"
 
 namespace fivrs::devices {
 

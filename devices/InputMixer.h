@@ -23,9 +23,9 @@
 
 #include "GoalTracker.h"
 #include "InputDevice.h"
-#include "sim/Burr.h"
-#include "sim/DrillInput.h"
-#include "sim/LatestValue.h"
+#include "sim/streams/Burr.h"
+#include "sim/streams/DrillInput.h"
+#include "sim/streams/LatestValue.h"
 
 namespace fivrs::devices {
 

@@ -3,7 +3,7 @@
 // x, y, z, w like sim::Quat).
 #include <cmath>
 
-#include "sim/Pose.h"
+#include "sim/streams/Pose.h"
 
 namespace fivrs::devices {
 

@@ -3,11 +3,7 @@
 #include <filesystem>
 
 #include "DemoTemporalBone.h"
-#include "FileEnding.h"
-#include "adf/AdfStorage.h"
-#include "nifti/NiftiStorage.h"
-#include "nrrd/NrrdReader.h"
-#include "dicom/DicomReader.h"
+#include "FileFormats.h"
 
 namespace fivrs {
 
@@ -30,14 +26,9 @@ LoadResult loadDataSource(const std::string& path, const LoadOptions& options) {
     r.error = "cannot open '" + path + "': no such file or folder; check the path";
     return r;
   }
-  const std::string ext = knownFileEnding(path);
-  if (ext == ".yaml" || ext == ".yml") return readAdf(path);
-  if (ext == ".nii" || ext == ".nii.gz") return readNifti(path);
-  if (ext == ".nrrd" || ext == ".nhdr" || ext == ".seg.nrrd") return readNrrd(path);
-  // Folders, DICOMDIRs and DICOM files (with or without the .dcm ending or a preamble).
-  if (looksLikeDicom(path)) return readDicom(path, options);
-  r.error = "cannot read '" + path + "': not a format the workstation knows (DICOM, .nrrd, .nhdr, .seg.nrrd, "
-            ".nii, .nii.gz, ADF .yaml); check the file, or convert it to NRRD or NIfTI";
+  if (const FileFormat* format = formatForReading(path)) return format->read(path, options);
+  r.error = "cannot read '" + path + "': not a format the workstation knows (" + readableFormats() +
+            "); check the file, or convert it to NRRD or NIfTI";
   return r;
 }
 

@@ -5,8 +5,9 @@
 set(FIVRS_PLUGIN_DIR ${CMAKE_BINARY_DIR}/plugins)
 
 add_library(fivrs_eyetracking_interface INTERFACE)
-target_include_directories(fivrs_eyetracking_interface INTERFACE ${FIVRS_SOURCE_DIR})
-target_link_libraries(fivrs_eyetracking_interface INTERFACE Qt6::Core)
+fivrs_module_headers(fivrs_eyetracking_interface plugins)
+# Gaze samples and their queue are the simulation's stream types (header-only for a plugin).
+target_link_libraries(fivrs_eyetracking_interface INTERFACE Qt6::Core fivrs_sim_streams)
 
 add_library(fivrs_eyetracking STATIC EyeTracker.h EyeTrackerLoader.cpp EyeTrackerLoader.h)
 target_link_libraries(fivrs_eyetracking PUBLIC fivrs_eyetracking_interface)

@@ -31,7 +31,7 @@
 #include <memory>
 #include <string>
 
-#include "sim/GazeSample.h"
+#include "sim/streams/GazeSample.h"
 
 namespace fivrs::eyetracking {
 

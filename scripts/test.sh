@@ -1,10 +1,13 @@
 #!/bin/bash
-# Installs what is needed, builds, and runs the whole test suite (ctest), then the same suite
-# under AddressSanitizer + UndefinedBehaviorSanitizer, then the import parsers' libFuzzer targets
-# for a bounded time (FIVRS_FUZZ_SECONDS per target). .ci/run runs exactly this.
+# Installs what is needed, checks the includes against ARCHITECTURE.md's dependency table, builds,
+# and runs the whole test suite (ctest), then the same suite under AddressSanitizer +
+# UndefinedBehaviorSanitizer, then the import parsers' libFuzzer targets for a bounded time
+# (FIVRS_FUZZ_SECONDS per target). .ci/run runs exactly this.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
+# The layers first: an #include that crosses ARCHITECTURE.md's dependency table fails in seconds.
+python3 scripts/check-dependencies.py
 jobs=$(nproc)
 cmake --preset default
 cmake --build --preset default -j "$jobs"

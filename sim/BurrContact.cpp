@@ -24,22 +24,34 @@ BurrContact::BurrContact(MaterialGrid& grid) : grid_(grid) {
   rampInv_ = float(1.0 / grid_.rampWidthMm());
   criticalCode_.assign(256, 0);
   for (std::size_t i = 0; i < grid_.segments().size(); ++i) criticalCode_[i + 1] = grid_.segments()[i].critical;
+  // Every burr of the standard set gets its shell now, so changing burrs during a session (on the
+  // haptic thread) allocates nothing.
+  for (double d : kBurrDiametersMm) shellFor(0.5 * d);
   setBurr(burr_);
 }
 
-void BurrContact::setBurr(const Burr& burr) {
-  burr_ = burr;
-  radius_ = burr.radiusMm();
+const SphereShell& BurrContact::shellFor(double radiusMm) {
+  for (const auto& [radius, shell] : shells_)
+    if (radius == radiusMm) return *shell;
   const Vec3& s = grid_.spacing();
   const double w = grid_.rampWidthMm();
   const double halfDiagonal = 0.5 * length(s);
   // Covered voxels reach r + w/2. Inside r - w/2 - step the previous proxy position already left
   // at most the tolerance, so only this band can hold material the next step meets; the shell is
   // placed on the nearest voxel, so both ends widen by the half diagonal.
-  const double outer = radius_ + 0.5 * w;
+  const double outer = radiusMm + 0.5 * w;
+  shells_.emplace_back(radiusMm, std::make_unique<SphereShell>(s, grid_.dims(), radiusMm - 0.5 * w - step_ - halfDiagonal,
+                                                               outer + halfDiagonal));
+  return *shells_.back().second;
+}
+
+void BurrContact::setBurr(const Burr& burr) {
+  burr_ = burr;
+  radius_ = burr.radiusMm();
+  const double outer = radius_ + 0.5 * grid_.rampWidthMm();
   outer2_ = float(outer * outer);
-  shell_ = SphereShell(s, grid_.dims(), radius_ - 0.5 * w - step_ - halfDiagonal, outer + halfDiagonal);
-  slack_ = float(halfDiagonal + step_);
+  shell_ = &shellFor(radius_);  // a burr outside the standard set builds its shell here, once
+  slack_ = float(0.5 * length(grid_.spacing()) + step_);
   invalidate();
 }
 
@@ -48,7 +60,7 @@ BurrContact::Placement BurrContact::place(const Vec3& c) const {
   const Vec3& s = grid_.spacing();
   const Index3& dims = grid_.dims();
   p.base = {int(std::lround(c[0] / s[0])), int(std::lround(c[1] / s[1])), int(std::lround(c[2] / s[2]))};
-  const Index3& reach = shell_.reach();
+  const Index3& reach = shell_->reach();
   const Index3& b = p.base;
   p.empty = grid_.brickBoxEmpty({b[0] - reach[0], b[1] - reach[1], b[2] - reach[2]},
                                 {b[0] + reach[0], b[1] + reach[1], b[2] + reach[2]});
@@ -69,7 +81,7 @@ bool BurrContact::blockedAt(const Vec3& centre, const Vec3* ahead, Vec3* normal)
   const uint8_t* occ = grid_.occupancy();
   bool blocked = false;
   double nx = 0, ny = 0, nz = 0;
-  for (const ShellOffset& o : shell_.offsets()) {
+  for (const ShellOffset& o : shell_->offsets()) {
     if (!aheadOf(o, ahead)) continue;
     if (!at.inside) {
       const int i = at.base[0] + o.di, j = at.base[1] + o.dj, k = at.base[2] + o.dk;
@@ -110,7 +122,7 @@ double BurrContact::cutToward(const Vec3& goal, double budgetMm3, MaterialChange
     front_.centre = ahead;
     front_.dir = dir;
     front_.at = place(ahead);
-    if (front_.at.empty) front_.cursor = shell_.offsets().size();
+    if (front_.at.empty) front_.cursor = shell_->offsets().size();
   }
   double budget = budgetMm3 + budgetCarry_;
   budgetCarry_ = 0;
@@ -119,7 +131,7 @@ double BurrContact::cutToward(const Vec3& goal, double budgetMm3, MaterialChange
   const Index3& dims = grid_.dims();
   const uint8_t* codes = grid_.segmentCodes();
   const auto& segments = grid_.segments();
-  const auto& offsets = shell_.offsets();
+  const auto& offsets = shell_->offsets();
   uint8_t* occ = grid_.occupancy();
   const double unitVolume = grid_.voxelVolumeMm3() / 255.0;
   double removed = 0.0;

@@ -5,9 +5,11 @@
 // is covered by the fraction clamp(0.5 - (d - r)/w, 0, 1) (w = voxel edge), so the burr may
 // leave it at most 255 * (1 - cover); what exceeds that is the voxel's "excess".
 #include <cstdint>
+#include <memory>
+#include <utility>
 #include <vector>
 
-#include "Burr.h"
+#include "sim/streams/Burr.h"
 #include "MaterialGrid.h"
 #include "SphereShell.h"
 
@@ -115,7 +117,9 @@ class BurrContact {
   double step_ = 0.05;
   float slack_ = 0.1f;   // how far behind the step's half-space a voxel can still be met
   double reuseMm_ = 0.01;  // a step ending this close to the front's centre continues that front
-  SphereShell shell_;
+  const SphereShell& shellFor(double radiusMm);
+  std::vector<std::pair<double, std::unique_ptr<SphereShell>>> shells_;  // by burr radius
+  const SphereShell* shell_ = nullptr;  // the mounted burr's, one of shells_
   bool protectCritical_ = false;
   std::vector<uint8_t> criticalCode_;  // per segment code: 1 when critical
   Vec3 proxy_{0, 0, 0};

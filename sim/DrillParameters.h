@@ -1,6 +1,8 @@
 #pragma once
 // Everything about the drill's feel that a user or study may tune. Defaults follow a desktop
 // haptic device of the Touch / Omni class and a high-speed otologic drill.
+#include <cstddef>
+
 namespace fivrs::sim {
 
 struct DrillParameters {
@@ -30,6 +32,10 @@ struct DrillParameters {
   bool virtualFixture = false;         // critical voxels cannot be removed
 
   int maxUndoStrokes = 32;
+  // Voxel entries the undo history keeps over all its strokes, allocated when the session starts
+  // (5 bytes each: 40 MB at most, less on a smaller anatomy). The oldest strokes make room; one
+  // stroke larger than this (8 M voxels, 8 cm^3 at 0.2 mm) cannot be undone.
+  std::size_t undoEntryCapacity = std::size_t(8) << 20;
 };
 
 }  // namespace fivrs::sim

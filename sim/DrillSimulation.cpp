@@ -24,7 +24,7 @@ DrillSimulation::DrillSimulation(const Dataset& anatomy, const DrillParameters& 
       contact_(grid_),
       shaft_(grid_, params),
       proximity_(grid_),
-      strokes_(grid_.voxelCount(), params.maxUndoStrokes),
+      strokes_(grid_.voxelCount(), params.maxUndoStrokes, params.undoEntryCapacity),
       segmentation_(anatomy.segmentation) {
   const std::size_t n = grid_.segments().size();
   removed_.assign(n, {});
@@ -191,47 +191,41 @@ void DrillSimulation::updateWarnings() {
   }
 }
 
-std::size_t DrillSimulation::restore(const std::vector<StrokeHistory::Entry>& entries) {
-  std::size_t changed = 0;
-  contact_.invalidate();
-  uint8_t* occ = grid_.occupancy();
-  for (auto it = entries.rbegin(); it != entries.rend(); ++it) {
-    const std::size_t v = it->first;
-    const uint8_t before = occ[v], after = it->second;
-    if (before == after) continue;
-    ++changed;
-    grid_.setOccupancy(v, after);
-    if (publisher_.hasOccupancySubscribers()) publisher_.publish(OccupancyChange{uint32_t(v), after});
-    const int seg = grid_.segmentCodes()[v] - 1;
-    if (seg < 0) continue;
-    removedUnits_[seg] -= int(after) - int(before);
-    if (before < MaterialGrid::kSolidThreshold && after >= MaterialGrid::kSolidThreshold) {
-      const Index3 ijk = grid_.indexOf(v);
-      const SegmentMaterial& m = grid_.segments()[seg];
-      publisher_.publish(VoxelRestoration{state_.time, ijk[0], ijk[1], ijk[2], m.labelValue, m.layer, removalCount_});
-      --removed_[seg].voxels;
-    }
+// Gives voxel v its occupancy `after` again; true when that changed it.
+bool DrillSimulation::restoreVoxel(std::size_t v, uint8_t after) {
+  const uint8_t before = grid_.occupancy()[v];
+  if (before == after) return false;
+  grid_.setOccupancy(v, after);
+  if (publisher_.hasOccupancySubscribers()) publisher_.publish(OccupancyChange{uint32_t(v), after});
+  const int seg = grid_.segmentCodes()[v] - 1;
+  if (seg < 0) return true;
+  removedUnits_[seg] -= int(after) - int(before);
+  if (before < MaterialGrid::kSolidThreshold && after >= MaterialGrid::kSolidThreshold) {
+    const Index3 ijk = grid_.indexOf(v);
+    const SegmentMaterial& m = grid_.segments()[seg];
+    publisher_.publish(VoxelRestoration{state_.time, ijk[0], ijk[1], ijk[2], m.labelValue, m.layer, removalCount_});
+    --removed_[seg].voxels;
   }
-  return changed;
+  return true;
 }
 
 std::size_t DrillSimulation::undoLastStroke() {
   const bool wasOn = state_.drillOn;
-  const std::size_t n = restore(strokes_.popStroke());
+  contact_.invalidate();
+  std::size_t n = 0;
+  strokes_.popStroke([&](std::size_t v, uint8_t before) { n += restoreVoxel(v, before); });
   if (wasOn) strokes_.beginStroke();  // the drill keeps running: what follows is a new stroke
   if (n) publishEvent(SimEventKind::StrokeUndone, -1, double(n));
   return n;
 }
 
 std::size_t DrillSimulation::reset() {
-  std::vector<StrokeHistory::Entry> all;
-  const uint8_t* occ = grid_.occupancy();
-  const std::vector<uint8_t>& initial = grid_.initialOccupancy();
-  for (std::size_t v = 0; v < grid_.voxelCount(); ++v)
-    if (occ[v] != initial[v]) all.push_back({uint32_t(v), initial[v]});
   strokes_.clear();
   if (state_.drillOn) strokes_.beginStroke();
-  const std::size_t n = restore(all);
+  contact_.invalidate();
+  const std::vector<uint8_t>& initial = grid_.initialOccupancy();
+  std::size_t n = 0;
+  for (std::size_t v = grid_.voxelCount(); v-- > 0;) n += restoreVoxel(v, initial[v]);  // highest voxel first, as before
   publishEvent(SimEventKind::Reset, -1, double(n));
   return n;
 }

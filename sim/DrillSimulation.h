@@ -8,7 +8,7 @@
 
 #include "BurrContact.h"
 #include "CriticalProximity.h"
-#include "DrillInput.h"
+#include "sim/streams/DrillInput.h"
 #include "DrillParameters.h"
 #include "MaterialGrid.h"
 #include "ShaftCollision.h"
@@ -59,6 +59,9 @@ class DrillSimulation : private MaterialChangeSink {
   std::size_t warningCount() const { return warnings_; }
   double maxForceN() const { return maxForce_; }
   std::size_t undoableStrokes() const { return strokes_.strokeCount(); }
+  // Times publishing had to allocate because a consumer fell further behind than its ring and the
+  // hold-back room (SimulationPublisher.h); 0 in a healthy session.
+  std::size_t holdBackGrowths() const { return publisher_.holdBackGrowths(); }
 
   // The anatomy as drilled: the original segmentation with every removed voxel cleared.
   Segmentation drilledSegmentation() const;
@@ -70,7 +73,7 @@ class DrillSimulation : private MaterialChangeSink {
   void publishEvent(SimEventKind kind, int segment = -1, double value = 0.0);
   void updateDrillSwitch(const DrillInput& input);
   void updateWarnings();
-  std::size_t restore(const std::vector<StrokeHistory::Entry>& entries);
+  bool restoreVoxel(std::size_t voxel, uint8_t occupancy);
 
   DrillParameters params_;
   MaterialGrid grid_;

@@ -3,7 +3,7 @@
 // returning the box they touched, so the renderer uploads only that box.
 #include <cstddef>
 
-#include "SimulationOutput.h"
+#include "sim/streams/SimulationOutput.h"
 #include "core/Volume.h"
 
 namespace fivrs::sim {

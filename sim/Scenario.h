@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "Burr.h"
-#include "DrillInput.h"
+#include "sim/streams/Burr.h"
+#include "sim/streams/DrillInput.h"
 
 namespace fivrs::sim {
 

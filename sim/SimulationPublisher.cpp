@@ -5,11 +5,30 @@
 
 namespace fivrs::sim {
 
+namespace {
+// A quarter of the ring: room to hold back while the consumer catches up, allocated now.
+template <typename T> std::size_t holdBackRoom(const SpscRing<T>* ring) { return ring ? ring->capacity() / 4 : 0; }
+}  // namespace
+
+SimulationPublisher::Subscriber::Subscriber(std::shared_ptr<SimulationChannel> c)
+    : channel(std::move(c)),
+      occupancy(holdBackRoom(channel->occupancy())),
+      removals(holdBackRoom(channel->removals())),
+      restorations(holdBackRoom(channel->restorations())),
+      states(holdBackRoom(channel->states())),
+      events(holdBackRoom(channel->events())) {}
+
 void SimulationPublisher::subscribe(std::shared_ptr<SimulationChannel> channel) {
   if (!channel) return;
   anyOccupancy_ = anyOccupancy_ || channel->occupancy();
   channel->setSubscribed(true);
-  subscribers_.push_back({std::move(channel), {}, {}, {}, {}, {}});
+  subscribers_.emplace_back(std::move(channel));
+}
+
+std::size_t SimulationPublisher::holdBackGrowths() const {
+  std::size_t n = 0;
+  for (const Subscriber& s : subscribers_) n += s.growths();
+  return n;
 }
 
 void SimulationPublisher::unsubscribe(const std::shared_ptr<SimulationChannel>& channel) {
@@ -33,16 +52,16 @@ void SimulationPublisher::unsubscribe(const std::shared_ptr<SimulationChannel>& 
   if (channel) channel->setSubscribed(false);
 }
 
-template <typename T> bool SimulationPublisher::retry(SpscRing<T>* ring, std::deque<T>& held) {
+template <typename T> bool SimulationPublisher::retry(SpscRing<T>* ring, HoldBackQueue<T>& held) {
   while (!held.empty()) {
     if (!ring->push(held.front())) return false;
-    held.pop_front();
+    held.popFront();
   }
   return true;
 }
 
 template <typename T>
-void SimulationPublisher::put(Subscriber& s, SpscRing<T>* ring, std::deque<T>& held, const T& v) {
+void SimulationPublisher::put(Subscriber& s, SpscRing<T>* ring, HoldBackQueue<T>& held, const T& v) {
   if (!ring) return;
   if (held.empty() && ring->push(v)) return;
   if (mode_ == Backpressure::Wait) {
@@ -50,7 +69,7 @@ void SimulationPublisher::put(Subscriber& s, SpscRing<T>* ring, std::deque<T>& h
     while (!ring->push(v)) std::this_thread::yield();
     return;
   }
-  held.push_back(v);
+  held.pushBack(v);
   s.channel->setHeldBack(s.held());
 }
 

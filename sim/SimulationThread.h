@@ -9,7 +9,7 @@
 #include <thread>
 
 #include "DrillSimulation.h"
-#include "SpscRing.h"
+#include "sim/streams/SpscRing.h"
 
 namespace fivrs::sim {
 

@@ -4,7 +4,8 @@
 function(fivrs_add_test name)
   cmake_parse_arguments(T "GUI" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
-  target_link_libraries(${name} PRIVATE Qt6::Test ${T_LIBS})
+  # Qt Gui for the image helpers (ImageCompare.h) every render test uses.
+  target_link_libraries(${name} PRIVATE Qt6::Test Qt6::Gui ${T_LIBS})
   target_include_directories(${name} PRIVATE ${FIVRS_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE
     FIVRS_SHARED_DATA_DIR="${FIVRS_SHARED_DATA_DIR}"
@@ -20,6 +21,8 @@ function(fivrs_add_test name)
 endfunction()
 
 add_subdirectory(core)
+add_subdirectory(model)
+add_subdirectory(render)
 add_subdirectory(io)
 add_subdirectory(devices)
 add_subdirectory(plugins)
@@ -28,3 +31,10 @@ add_subdirectory(vtk_ext)
 add_subdirectory(widgets)
 add_subdirectory(app)
 add_subdirectory(fuzz)
+fivrs_add_test(test_image_compare SOURCES support/test_image_compare.cpp)
+
+# The layers: every #include against ARCHITECTURE.md's dependency table, and the checker itself on
+# small trees with known crossings.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME test_check_dependencies
+  COMMAND Python3::Interpreter ${FIVRS_SOURCE_DIR}/tests/arch/test_check_dependencies.py)

@@ -5,9 +5,10 @@
 //   FIVRS_COMPARE_BASELINE(view.grabRendered(), "view3d_labels");
 //   FIVRS_COMPARE_BASELINE_TOL(image, "slice_axial", (fivrs::test::BaselineTolerance{2.0, 0.01, 40}));
 //
-// FIVRS_UPDATE_BASELINES=1 in the environment rewrites the baseline and passes. A missing
-// baseline is written and the test is skipped with a message saying so. On a mismatch the actual
-// image and a difference image are saved under the temp folder and named in the failure message.
+// FIVRS_UPDATE_BASELINES=1 in the environment writes the baseline and passes. A missing baseline
+// fails (a test that compares with nothing checks nothing), and so does a mismatch: the actual
+// image (and on a mismatch a difference image) is saved under the temp folder and named in the
+// failure message.
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
@@ -71,7 +72,7 @@ struct BaselineTolerance {
 };
 
 struct BaselineResult {
-  enum Status { Match, Mismatch, Created, Updated, Error };
+  enum Status { Match, Mismatch, Missing, Updated, Error };
   Status status = Error;
   ImageDiff diff;
   QString baselinePath;
@@ -91,25 +92,27 @@ inline BaselineResult compareWithBaseline(const QImage& image, const QString& na
     return res;
   }
   const bool update = qEnvironmentVariable("FIVRS_UPDATE_BASELINES") == QLatin1String("1");
-  if (update || !QFile::exists(res.baselinePath)) {
+  if (update) {
     QDir().mkpath(QFileInfo(res.baselinePath).absolutePath());
     if (!image.convertToFormat(QImage::Format_RGB32).save(res.baselinePath, "PNG")) {
       res.message = QStringLiteral("cannot write baseline %1").arg(res.baselinePath);
       return res;
     }
-    res.status = update ? BaselineResult::Updated : BaselineResult::Created;
-    res.message = QStringLiteral("baseline %1 %2; look at it before committing")
-                      .arg(res.baselinePath, update ? QStringLiteral("updated")
-                                                    : QStringLiteral("was missing and was created"));
+    res.status = BaselineResult::Updated;
+    res.message = QStringLiteral("baseline %1 updated; look at it before committing").arg(res.baselinePath);
     return res;
   }
-  const QImage baseline(res.baselinePath);
+  const bool missing = !QFile::exists(res.baselinePath);
+  const QImage baseline = missing ? QImage() : QImage(res.baselinePath);
   QImage diffImage;
   res.diff = compareImages(image, baseline, tol.pixelThreshold, &diffImage);
-  const bool ok = res.diff.sameSize && res.diff.meanAbsDiff < tol.maxMeanAbsDiff &&
+  const bool ok = !missing && res.diff.sameSize && res.diff.meanAbsDiff < tol.maxMeanAbsDiff &&
                   res.diff.fractionDiffering < tol.maxFractionDiffering;
-  res.status = ok ? BaselineResult::Match : BaselineResult::Mismatch;
-  if (!res.diff.sameSize)
+  res.status = ok ? BaselineResult::Match : missing ? BaselineResult::Missing : BaselineResult::Mismatch;
+  if (missing)
+    res.message = QStringLiteral("%1: no baseline %2 (FIVRS_UPDATE_BASELINES=1 writes it; look at it "
+                                 "before committing)").arg(name, res.baselinePath);
+  else if (!res.diff.sameSize)
     res.message = QStringLiteral("%1: rendered %2x%3 but the baseline is %4x%5")
                       .arg(name).arg(image.width()).arg(image.height())
                       .arg(baseline.width()).arg(baseline.height());
@@ -126,21 +129,19 @@ inline BaselineResult compareWithBaseline(const QImage& image, const QString& na
     const QString actual = QDir(dir).filePath(name + QStringLiteral(".actual.png"));
     image.save(actual, "PNG");
     if (res.diff.sameSize) diffImage.save(QDir(dir).filePath(name + QStringLiteral(".diff.png")));
-    res.message += QStringLiteral("; actual image saved as %1 (FIVRS_UPDATE_BASELINES=1 "
-                                  "rewrites the baseline)").arg(actual);
+    res.message += QStringLiteral("; actual image saved as %1%2").arg(actual,
+        missing ? QString() : QStringLiteral(" (FIVRS_UPDATE_BASELINES=1 rewrites the baseline)"));
   }
   return res;
 }
 
 }  // namespace fivrs::test
 
-// For use inside a Qt Test function: passes, skips (baseline created) or fails with details.
+// For use inside a Qt Test function: passes, or fails with details (a missing baseline fails).
 #define FIVRS_COMPARE_BASELINE_TOL(image, name, tolerance)                                     \
   do {                                                                                         \
     const ::fivrs::test::BaselineResult fivrsBaselineResult_ =                                 \
         ::fivrs::test::compareWithBaseline((image), QString(name), (tolerance));               \
-    if (fivrsBaselineResult_.status == ::fivrs::test::BaselineResult::Created)                 \
-      QSKIP(qPrintable(fivrsBaselineResult_.message));                                         \
     if (fivrsBaselineResult_.status == ::fivrs::test::BaselineResult::Updated)                 \
       qInfo("%s", qPrintable(fivrsBaselineResult_.message));                                   \
     QVERIFY2(fivrsBaselineResult_.status == ::fivrs::test::BaselineResult::Match ||            \

@@ -22,23 +22,18 @@ find_package(Threads REQUIRED)
 find_package(X11 REQUIRED)  # OffscreenRenderer probes the display before VTK would abort on none
 
 add_library(fivrs_vtk STATIC
-  RenderSettings.cpp
-  CtPresets.cpp
-  SurfaceFieldBuilder.cpp
   PartialTextureUploader.cpp
   IsoSurfaceShader.cpp
   VolumeScene.cpp
   OffscreenRenderer.cpp
   RecordingCameras.cpp
   DrillActor.cpp
-  HeadsetProfile.cpp
-  LensDistortion.cpp
   StereoRig.cpp
   HmdDistortionPass.cpp
   ShadowMapPass.cpp
-  Lightmap.cpp
   ${FIVRS_SHADER_HEADER})
 target_include_directories(fivrs_vtk PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(fivrs_vtk PUBLIC fivrs_core ${VTK_LIBRARIES}
+fivrs_module_headers(fivrs_vtk vtk_ext)
+target_link_libraries(fivrs_vtk PUBLIC fivrs_core fivrs_render ${VTK_LIBRARIES}
   PRIVATE OpenGL::GL X11::X11 Threads::Threads nlohmann_json::nlohmann_json)
 vtk_module_autoinit(TARGETS fivrs_vtk MODULES ${VTK_LIBRARIES})

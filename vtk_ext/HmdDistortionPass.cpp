@@ -19,7 +19,7 @@
 #include <vtkShaderProgram.h>
 #include <vtkTextureObject.h>
 
-#include "LensDistortion.h"
+#include "render/LensDistortion.h"
 #include "StereoRig.h"
 #include "vtk_ext/ShaderSources.h"
 
@@ -34,12 +34,9 @@ void HmdDistortionPass::setDelegate(vtkRenderPass* delegate) {
   else delegate_ = vtkSmartPointer<vtkRenderStepsPass>::New();
 }
 
-HmdDistortionPass::~HmdDistortionPass() {
-  // Normally released with the window (ReleaseGraphicsResources); these only drop references.
-  for (auto*& t : targets_)
-    if (t) t->Delete(), t = nullptr;
-  delete quad_;
-}
+// The targets and the quad are normally released with the window (ReleaseGraphicsResources);
+// destroying the pass only drops its references.
+HmdDistortionPass::~HmdDistortionPass() = default;
 
 void HmdDistortionPass::setProfile(const HeadsetProfile& profile) {
   profile_ = profile;
@@ -204,13 +201,12 @@ void HmdDistortionPass::clearArea(vtkOpenGLRenderWindow* window, const int area[
 }
 
 bool HmdDistortionPass::ensureShader(vtkOpenGLRenderWindow* window) {
-  if (!quad_) quad_ = new vtkOpenGLQuadHelper(window, nullptr, shaders::hmd_distortion, "");
+  if (!quad_) quad_ = std::make_unique<vtkOpenGLQuadHelper>(window, nullptr, shaders::hmd_distortion, "");
   else window->GetShaderCache()->ReadyShaderProgram(quad_->Program);
   if (!quad_->Program || !quad_->Program->GetCompiled()) {
     fail(std::string("HMD output: the lens distortion shader did not build (") +
          (quad_->Program ? quad_->Program->GetError() : "no program") + "); showing the mono view");
-    delete quad_;
-    quad_ = nullptr;
+    quad_.reset();
     return false;
   }
   return true;
@@ -220,8 +216,8 @@ bool HmdDistortionPass::ensureTargets(vtkOpenGLRenderWindow* window, int width, 
   if (targets_[0] && targets_[1] && targetSize_[0] == width && targetSize_[1] == height) return true;
   releaseTargets(window);
   vtkOpenGLState* state = window->GetState();
-  for (auto*& target : targets_) {
-    target = vtkOpenGLFramebufferObject::New();
+  for (auto& target : targets_) {
+    target = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
     target->SetContext(window);
     state->PushFramebufferBindings();
     // RGBA8 colour as a texture (the composite samples it) and a 32-bit depth buffer like the
@@ -292,10 +288,9 @@ void HmdDistortionPass::composite(vtkOpenGLRenderWindow* window, const Layout& l
 }
 
 void HmdDistortionPass::releaseTargets(vtkWindow* w) {
-  for (auto*& target : targets_) {
+  for (auto& target : targets_) {
     if (!target) continue;
     target->ReleaseGraphicsResources(w);
-    target->Delete();
     target = nullptr;
   }
   targetSize_[0] = targetSize_[1] = 0;
@@ -305,8 +300,7 @@ void HmdDistortionPass::ReleaseGraphicsResources(vtkWindow* w) {
   releaseTargets(w);
   if (quad_) {
     quad_->ReleaseGraphicsResources(w);
-    delete quad_;
-    quad_ = nullptr;
+    quad_.reset();
   }
   delegate_->ReleaseGraphicsResources(w);
 }

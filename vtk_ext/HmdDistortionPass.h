@@ -13,13 +13,14 @@
 // Failures (an invalid profile, no framebuffer, shader errors, an area too small for two eyes) fall
 // back to the plain mono view, report once through vtkErrorMacro (an ErrorEvent observer can take
 // it) and stay in lastError() until a frame succeeds again.
+#include <memory>
 #include <string>
 
 #include <vtkNew.h>
 #include <vtkSmartPointer.h>
 #include <vtkRenderPass.h>
 
-#include "HeadsetProfile.h"
+#include "render/HeadsetProfile.h"
 
 class vtkCamera;
 class vtkOpenGLFramebufferObject;
@@ -85,9 +86,9 @@ class HmdDistortionPass : public vtkRenderPass {
   // unless setDelegate gave another, e.g. the scene's ShadowMapPass).
   vtkSmartPointer<vtkRenderPass> delegate_;
   vtkNew<vtkCamera> eyeCameras_[2];
-  vtkOpenGLFramebufferObject* targets_[2] = {nullptr, nullptr};
+  vtkSmartPointer<vtkOpenGLFramebufferObject> targets_[2];
   int targetSize_[2] = {0, 0};
-  vtkOpenGLQuadHelper* quad_ = nullptr;
+  std::unique_ptr<vtkOpenGLQuadHelper> quad_;
   std::string lastError_;
   std::string profileError_;  // HeadsetProfile::validate() of the profile set
   bool lensCorrection_ = true;

@@ -7,9 +7,9 @@
 #include <vtkUniforms.h>
 #include <vtkVolume.h>
 
-#include "CtPresets.h"
-#include "SurfaceFieldBuilder.h"
-#include "Lightmap.h"
+#include "render/CtPresets.h"
+#include "render/SurfaceFieldBuilder.h"
+#include "render/Lightmap.h"
 #include "vtk_ext/ShaderSources.h"
 
 namespace fivrs {

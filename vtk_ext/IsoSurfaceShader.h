@@ -6,7 +6,7 @@
 #include <array>
 #include <vector>
 
-#include "RenderSettings.h"
+#include "render/RenderSettings.h"
 #include "core/ImageGeometry.h"
 #include "core/Segment.h"
 

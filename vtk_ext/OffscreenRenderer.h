@@ -9,7 +9,7 @@
 
 #include <vtkSmartPointer.h>
 
-#include "RenderSettings.h"
+#include "render/RenderSettings.h"
 #include "VolumeScene.h"
 
 class vtkRenderWindow;

@@ -10,7 +10,7 @@
 #include <cstring>
 
 #include "DrillActor.h"
-#include "HeadsetProfile.h"
+#include "render/HeadsetProfile.h"
 #include "OffscreenRenderer.h"
 #include "StereoRig.h"
 #include "VolumeScene.h"

@@ -12,7 +12,7 @@
 #include <memory>
 #include <vector>
 
-#include "RenderSettings.h"
+#include "render/RenderSettings.h"
 #include "core/CameraFrame.h"
 #include "core/Dataset.h"
 

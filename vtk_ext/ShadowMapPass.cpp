@@ -35,8 +35,6 @@ ShadowMapPass::ShadowMapPass()
 ShadowMapPass::~ShadowMapPass() {
   if (keyedVolume_ && keyedVolume_->GetPropertyKeys())
     keyedVolume_->GetPropertyKeys()->Remove(vtkOpenGLRenderPass::RenderPasses(), this);
-  if (map_) map_->Delete();
-  if (dummy_) dummy_->Delete();
 }
 
 void ShadowMapPass::setDelegate(vtkRenderPass* delegate) {
@@ -77,7 +75,7 @@ void ShadowMapPass::Render(const vtkRenderState* s) {
 // asking the last one it saw).
 void ShadowMapPass::joinVolumeShader(vtkOpenGLRenderWindow* window) {
   if (!dummy_) {
-    dummy_ = vtkTextureObject::New();
+    dummy_ = vtkSmartPointer<vtkTextureObject>::New();
     dummy_->SetContext(window);
     unsigned char white[4] = {255, 255, 255, 255};
     dummy_->Create2DFromRaw(1, 1, 4, VTK_UNSIGNED_CHAR, white);
@@ -86,9 +84,8 @@ void ShadowMapPass::joinVolumeShader(vtkOpenGLRenderWindow* window) {
   if (keyedVolume_ == volume) return;
   vtkInformation* keys = volume->GetPropertyKeys();
   if (!keys) {
-    keys = vtkInformation::New();
-    volume->SetPropertyKeys(keys);
-    keys->Delete();
+    volume->SetPropertyKeys(vtkSmartPointer<vtkInformation>::New());
+    keys = volume->GetPropertyKeys();
   }
   keys->Append(vtkOpenGLRenderPass::RenderPasses(), this);
   keyedVolume_ = volume;
@@ -96,12 +93,8 @@ void ShadowMapPass::joinVolumeShader(vtkOpenGLRenderWindow* window) {
 
 bool ShadowMapPass::ensureTargets(vtkOpenGLRenderWindow* window, int size) {
   if (map_ && mapSize_ == size) return true;
-  if (map_) {
-    map_->ReleaseGraphicsResources(window);
-    map_->Delete();
-    map_ = nullptr;
-  }
-  map_ = vtkOpenGLFramebufferObject::New();
+  if (map_) map_->ReleaseGraphicsResources(window);
+  map_ = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
   map_->SetContext(window);
   vtkOpenGLState* state = window->GetState();
   state->PushFramebufferBindings();
@@ -110,7 +103,6 @@ bool ShadowMapPass::ensureTargets(vtkOpenGLRenderWindow* window, int size) {
   state->PopFramebufferBindings();
   vtkTextureObject* color = ok ? map_->GetColorAttachmentAsTextureObject(0) : nullptr;
   if (!color) {
-    map_->Delete();
     map_ = nullptr;
     mapSize_ = 0;
     return false;
@@ -272,8 +264,8 @@ bool ShadowMapPass::PreReplaceShaderValues(std::string&, std::string&, std::stri
 bool ShadowMapPass::SetShaderParameters(vtkShaderProgram* program, vtkAbstractMapper*, vtkProp* prop,
                                         vtkOpenGLVertexArrayObject*) {
   if (!scene_ || prop != scene_->volume() || !dummy_) return true;
-  vtkTextureObject* map = mapReady_ ? mapTexture() : dummy_;
-  vtkTextureObject* depth = mapReady_ ? map_->GetDepthAttachmentAsTextureObject() : dummy_;
+  vtkTextureObject* map = mapReady_ ? mapTexture() : dummy_.Get();
+  vtkTextureObject* depth = mapReady_ ? map_->GetDepthAttachmentAsTextureObject() : dummy_.Get();
   if (!depth) depth = dummy_;
   map->Activate();
   depth->Activate();
@@ -297,16 +289,10 @@ bool ShadowMapPass::SetShaderParameters(vtkShaderProgram* program, vtkAbstractMa
 }
 
 void ShadowMapPass::ReleaseGraphicsResources(vtkWindow* w) {
-  if (map_) {
-    map_->ReleaseGraphicsResources(w);
-    map_->Delete();
-    map_ = nullptr;
-  }
-  if (dummy_) {
-    dummy_->ReleaseGraphicsResources(w);
-    dummy_->Delete();
-    dummy_ = nullptr;
-  }
+  if (map_) map_->ReleaseGraphicsResources(w);
+  map_ = nullptr;
+  if (dummy_) dummy_->ReleaseGraphicsResources(w);
+  dummy_ = nullptr;
   mapSize_ = 0;
   if (delegate_) delegate_->ReleaseGraphicsResources(w);
 }

@@ -77,8 +77,8 @@ class ShadowMapPass : public vtkOpenGLRenderPass {
   vtkWeakPointer<vtkVolume> keyedVolume_;  // the volume whose keys hold this pass
   vtkSmartPointer<vtkRenderPass> delegate_;
   vtkSmartPointer<vtkCamera> lightCamera_;
-  vtkOpenGLFramebufferObject* map_ = nullptr;
-  vtkTextureObject* dummy_ = nullptr;  // bound while no map is (a sampler must name a 2D texture)
+  vtkSmartPointer<vtkOpenGLFramebufferObject> map_;
+  vtkSmartPointer<vtkTextureObject> dummy_;  // bound while no map is (a sampler must name a 2D texture)
   int mapSize_ = 0, lastMapSize_ = 0;
   bool mapReady_ = false;
   double depthRangeMm_ = 1.0, mapMmPerTexel_ = 1.0;

@@ -10,8 +10,8 @@
 #include <array>
 #include <optional>
 
-#include "HeadsetProfile.h"
-#include "LensDistortion.h"
+#include "render/HeadsetProfile.h"
+#include "render/LensDistortion.h"
 #include "core/ImageGeometry.h"
 
 class vtkCamera;

@@ -16,7 +16,7 @@
 #include <vtkVolume.h>
 #include <vtkVolumeProperty.h>
 
-#include "CtPresets.h"
+#include "render/CtPresets.h"
 
 namespace fivrs {
 

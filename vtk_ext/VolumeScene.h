@@ -16,8 +16,8 @@
 
 #include "IsoSurfaceShader.h"
 #include "PartialTextureUploader.h"
-#include "RenderSettings.h"
-#include "SurfaceFieldBuilder.h"
+#include "render/RenderSettings.h"
+#include "render/SurfaceFieldBuilder.h"
 #include "core/Dataset.h"
 
 class vtkGPUVolumeRayCastMapper;

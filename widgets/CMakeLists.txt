@@ -10,5 +10,6 @@ add_library(fivrs_widgets STATIC
   RenderingPanel.cpp
   DevicesPanel.cpp DevicesPanel.h
   Bind.h)
-target_link_libraries(fivrs_widgets PUBLIC fivrs_core fivrs_vtk fivrs_devices Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets)
+fivrs_module_headers(fivrs_widgets widgets)
+target_link_libraries(fivrs_widgets PUBLIC fivrs_core fivrs_model fivrs_render fivrs_vtk fivrs_devices Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets)
 vtk_module_autoinit(TARGETS fivrs_widgets MODULES ${VTK_LIBRARIES})

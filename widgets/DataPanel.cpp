@@ -6,8 +6,8 @@
 #include <QTableView>
 #include <QVBoxLayout>
 
-#include "core/DatasetTableModel.h"
-#include "core/Document.h"
+#include "model/DatasetTableModel.h"
+#include "model/Document.h"
 
 namespace fivrs {
 

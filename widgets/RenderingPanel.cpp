@@ -21,7 +21,7 @@
 #include <memory>
 
 #include "View3DWidget.h"
-#include "vtk_ext/CtPresets.h"
+#include "render/CtPresets.h"
 #include "vtk_ext/VolumeScene.h"
 
 namespace fivrs {
@@ -278,7 +278,7 @@ RenderingPanel::RenderingPanel(View3DWidget* view, QWidget* parent) : QWidget(pa
 }
 
 RenderingPanel::~RenderingPanel() {
-  if (view_) view_->renderSettings().unobserve(observer_);
+  observer_.reset();
 }
 
 template <typename F> void RenderingPanel::edit(F&& change) {

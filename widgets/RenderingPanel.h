@@ -7,7 +7,8 @@
 #include <QPointer>
 #include <QWidget>
 
-#include "vtk_ext/RenderSettings.h"
+#include "render/RenderSettings.h"
+#include "core/Property.h"
 
 class QCheckBox;
 class QComboBox;
@@ -65,7 +66,7 @@ class RenderingPanel : public QWidget {
   void onDatasetChanged();
 
   QPointer<View3DWidget> view_;
-  int observer_ = 0;
+  Subscription observer_;
   QComboBox* mode_ = nullptr;
   QComboBox* preset_ = nullptr;
   TransferFunctionEditor* transfer_ = nullptr;

@@ -13,8 +13,8 @@
 #include <QVBoxLayout>
 
 #include "Bind.h"
-#include "core/Document.h"
-#include "core/SegmentTableModel.h"
+#include "model/Document.h"
+#include "model/SegmentTableModel.h"
 
 namespace fivrs {
 

@@ -11,7 +11,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/Document.h"
+#include "model/Document.h"
 
 namespace fivrs {
 
@@ -230,19 +230,17 @@ SliceView::SliceView(Document* document, SliceOrientation orientation, QWidget* 
     const int slice = sliceIndex();
     if (slice >= box.lo[axes_.normal] && slice <= box.hi[axes_.normal]) refresh();
   });
-  // Observers outlive nothing: they check the view still exists.
-  QPointer<SliceView> self(this);
-  document_->crosshair.observe([self](const Vec3&) {
-    if (!self) return;
-    if (self->sliceIndex() != self->renderedSlice_) self->refresh();
-    else self->canvas_->update();
-    self->syncSlider();
-  });
-  auto redraw = [self](const auto&) { if (self) self->refresh(); };
-  document_->sliceDisplay.windowLevel.observe(redraw);
-  document_->sliceDisplay.overlayFill.observe(redraw);
-  document_->sliceDisplay.overlayOutline.observe(redraw);
-  document_->sliceDisplay.overlayOpacity.observe(redraw);
+  // The subscriptions end with the view (its members).
+  subscriptions_.push_back(document_->crosshair.observe([this](const Vec3&) {
+    if (sliceIndex() != renderedSlice_) refresh();
+    else canvas_->update();
+    syncSlider();
+  }));
+  auto redraw = [this](const auto&) { refresh(); };
+  subscriptions_.push_back(document_->sliceDisplay.windowLevel.observe(redraw));
+  subscriptions_.push_back(document_->sliceDisplay.overlayFill.observe(redraw));
+  subscriptions_.push_back(document_->sliceDisplay.overlayOutline.observe(redraw));
+  subscriptions_.push_back(document_->sliceDisplay.overlayOpacity.observe(redraw));
   onDatasetChanged();
 }
 

@@ -6,8 +6,10 @@
 #include <QImage>
 #include <QWidget>
 #include <memory>
+#include <vector>
 
 #include "core/SliceImager.h"
+#include "core/Property.h"
 
 class QLabel;
 class QSlider;
@@ -55,6 +57,8 @@ class SliceView : public QWidget {
   QSlider* slider_ = nullptr;
   QLabel* title_ = nullptr;
   SliceCanvas* canvas_ = nullptr;
+  // Last: destroyed first, so no observer runs on a half-destroyed view.
+  std::vector<Subscription> subscriptions_;
 };
 
 }  // namespace fivrs

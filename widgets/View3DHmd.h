@@ -11,7 +11,7 @@
 #include <vtkRenderPass.h>
 #include <vtkSmartPointer.h>
 
-#include "vtk_ext/HeadsetProfile.h"
+#include "render/HeadsetProfile.h"
 
 class vtkOrientationMarkerWidget;
 class vtkRenderer;

@@ -107,7 +107,7 @@ View3DWidget::View3DWidget(QWidget* parent)
   scene_->setSettings(settings_.get());
   renderer_->AddVolume(scene_->volume());
   renderer_->SetPass(scene_->shadowPass());
-  settings_.observe([this](const RenderSettings& s) { applySettings(s); });
+  settingsSubscription_ = settings_.observe([this](const RenderSettings& s) { applySettings(s); });
 
   // The overlay shares the camera and clears only depth, so the crosshair is never hidden by
   // the anatomy it points into. Not interactive: the styles must find the main renderer.

@@ -12,7 +12,7 @@
 
 #include "core/Dataset.h"
 #include "core/Property.h"
-#include "vtk_ext/RenderSettings.h"
+#include "render/RenderSettings.h"
 
 class vtkAssembly;
 class vtkObject;
@@ -118,6 +118,7 @@ class View3DWidget : public QWidget {
   QString overlayText_;
   std::unique_ptr<View3DHmd> hmd_;
   unsigned long charTag_ = 0, startTag_ = 0;
+  Subscription settingsSubscription_;  // last: ends before the scene it updates
 };
 
 }  // namespace fivrs

@@ -7,7 +7,7 @@
 #include <QPointer>
 #include <QSignalBlocker>
 
-#include "core/Document.h"
+#include "model/Document.h"
 
 namespace fivrs {
 
@@ -42,8 +42,7 @@ WindowLevelBar::WindowLevelBar(Document* document, QWidget* parent) : QWidget(pa
   });
   connect(window_, &QDoubleSpinBox::valueChanged, this, [&wl](double w) { wl.set({w, wl.get().level}); });
   connect(level_, &QDoubleSpinBox::valueChanged, this, [&wl](double l) { wl.set({wl.get().window, l}); });
-  QPointer<WindowLevelBar> self(this);
-  wl.observe([self](const WindowLevel&) { if (self) self->showValue(); });
+  subscription_ = wl.observe([this](const WindowLevel&) { showValue(); });
   showValue();
 }
 

@@ -2,6 +2,7 @@
 // Window/level controls for the slice views: CT presets plus window and level spin boxes, bound
 // to the document's SliceDisplaySettings::windowLevel.
 #include <QWidget>
+#include "core/Property.h"
 
 class QComboBox;
 class QDoubleSpinBox;
@@ -21,6 +22,7 @@ class WindowLevelBar : public QWidget {
   QComboBox* presets_;
   QDoubleSpinBox* window_;
   QDoubleSpinBox* level_;
+  Subscription subscription_;  // last: ends before the widgets it updates
 };
 
 }  // namespace fivrs

@@ -4,7 +4,7 @@
 #include <iostream>
 
 #include "CliFail.h"
-#include "io/recording/RecordingMetrics.h"
+#include "io/replay/RecordingMetrics.h"
 #include "io/recording/SessionReader.h"
 
 const char* const kMetricsUsage =

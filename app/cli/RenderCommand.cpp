@@ -9,9 +9,9 @@
 
 #include "CliFail.h"
 #include "io/DataSource.h"
-#include "io/recording/ReplayCarving.h"
+#include "io/replay/ReplayCarving.h"
 #include "io/recording/SessionReader.h"
-#include "vtk_ext/CtPresets.h"
+#include "render/CtPresets.h"
 #include "vtk_ext/OffscreenRenderer.h"
 
 const char* const kRenderUsage =

@@ -6,7 +6,7 @@
 
 #include "CliFail.h"
 #include "io/DatasetWriter.h"
-#include "io/recording/ReplayCarving.h"
+#include "io/replay/ReplayCarving.h"
 #include "io/recording/SessionReader.h"
 
 const char* const kReplayUsage =

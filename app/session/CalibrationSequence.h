@@ -7,7 +7,7 @@
 // without widgets or VTK; the session draws the targets (CalibrationDisplay).
 #include <vector>
 
-#include "sim/GazeSample.h"
+#include "sim/streams/GazeSample.h"
 
 namespace fivrs::session {
 

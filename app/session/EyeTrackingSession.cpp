@@ -10,9 +10,9 @@
 #include <vtkRenderer.h>
 #include <vtkSphereSource.h>
 
-#include "../DrillSession.h"
+#include "app/DrillSession.h"
 #include "plugins/EyeTrackerLoader.h"
-#include "sim/GazeQueue.h"
+#include "sim/streams/GazeQueue.h"
 
 namespace fivrs::session {
 

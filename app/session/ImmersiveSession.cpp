@@ -11,13 +11,13 @@
 #include <vtkCamera.h>
 #include <vtkRenderer.h>
 
-#include "../CameraFrame.h"
-#include "../DrillSession.h"
+#include "app/CameraFrame.h"
+#include "app/DrillSession.h"
 #include "ControlChannel.h"
 #include "EyeTrackingSession.h"
 #include "SessionHud.h"
 #include "SessionOutput.h"
-#include "core/Document.h"
+#include "model/Document.h"
 #include "devices/DeviceMonitor.h"
 #include "devices/HapticDevice.h"
 #include "devices/InputMixer.h"

@@ -6,7 +6,7 @@
 #include <optional>
 #include <vector>
 
-#include "sim/Burr.h"
+#include "sim/streams/Burr.h"
 #include "io/recording/CameraCompression.h"
 
 namespace fivrs::session {

@@ -7,7 +7,7 @@
 #include <memory>
 
 #include "SessionOptions.h"
-#include "vtk_ext/HeadsetProfile.h"
+#include "render/HeadsetProfile.h"
 
 class QScreen;
 class QWidget;

@@ -1,17 +1,18 @@
 #include "AdfStorage.h"
 
-#include <QImage>
-#include <QImageReader>
 #include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <algorithm>
 #include <map>
+#include <set>
 #include <sstream>
 #include <yaml-cpp/yaml.h>
 
 #include "ColorTable.h"
-#include "io/MemoryGuard.h"
+#include "PngRgba.h"
+#include "io/common/MemoryGuard.h"
 
 namespace fs = std::filesystem;
 
@@ -113,14 +114,10 @@ LoadResult readAdf(const std::string& yamlPath) {
     r.error = yamlPath + ": no slice images found (expected " + slicePath(a, 0).string() + "); check 'images: path/prefix/format'";
     return r;
   }
-  QImageReader first(QString::fromStdString(slicePath(a, 0).string()));
-  const QSize size = first.size();
-  if (!size.isValid()) {
-    r.error = slicePath(a, 0).string() + ": cannot read the image (" + first.errorString().toStdString() + ")";
-    return r;
-  }
+  int width = 0, height = 0;
+  if (!readPngSize(slicePath(a, 0).string(), &width, &height, &r.error)) return r;
   ImageGeometry g;
-  g.dims = {size.width(), size.height(), slices};
+  g.dims = {width, height, slices};
   for (int k = 0; k < 3; ++k) g.spacing[k] = a.dimensionsM[k] * 1000.0 / g.dims[k];
   std::string memoryError;
   if (!checkAllocation(g.voxelCount(), yamlPath, &memoryError)) {
@@ -179,19 +176,19 @@ LoadResult readAdf(const std::string& yamlPath) {
 
   uint8_t* out = d->image->data<uint8_t>();
   try {
+    RgbaImage img;
     for (int k = 0; k < slices; ++k) {
       const std::string file = slicePath(a, k).string();
-      QImage img(QString::fromStdString(file));
-      if (img.isNull()) throw std::runtime_error(file + ": cannot decode the image");
-      if (img.size() != size)
-        throw std::runtime_error(file + " is " + std::to_string(img.width()) + "x" + std::to_string(img.height()) +
-                                 ", slice 0 is " + std::to_string(size.width()) + "x" + std::to_string(size.height()));
-      img = img.convertToFormat(QImage::Format_ARGB32);
-      for (int j = 0; j < size.height(); ++j) {
-        const QRgb* row = reinterpret_cast<const QRgb*>(img.constScanLine(j));
+      std::string decodeError;
+      if (!readPngRgba(file, &img, &decodeError)) throw std::runtime_error(decodeError);
+      if (img.width != width || img.height != height)
+        throw std::runtime_error(file + " is " + std::to_string(img.width) + "x" + std::to_string(img.height) +
+                                 ", slice 0 is " + std::to_string(width) + "x" + std::to_string(height));
+      for (int j = 0; j < height; ++j) {
+        const uint8_t* row = img.row(j);
         uint8_t* dst = out + g.linearIndex(0, j, k);
-        for (int i = 0; i < size.width(); ++i) {
-          const Rgba c{uint8_t(qRed(row[i])), uint8_t(qGreen(row[i])), uint8_t(qBlue(row[i])), uint8_t(qAlpha(row[i]))};
+        for (int i = 0; i < width; ++i) {
+          const Rgba c{row[4 * i], row[4 * i + 1], row[4 * i + 2], row[4 * i + 3]};
           dst[i] = c[3] == 0 ? 0 : static_cast<uint8_t>(labelFor(c));
         }
       }
@@ -226,30 +223,33 @@ bool writeAdf(const Dataset& dataset, const std::string& yamlPath, std::string* 
 
   // Colour is the only identity in a PNG stack: give segments that share a colour distinct ones.
   ColorTable table;
-  std::map<std::pair<int, int>, QRgb> colourOf;  // (layer, label) -> ARGB
-  std::map<QRgb, int> used;
+  std::map<std::pair<int, int>, Rgba> colourOf;  // (layer, label) -> RGBA
+  std::set<Rgba> used;
   for (const Segment& s : seg.segments()) {
-    int r = int(std::lround(s.color.r * 255)), gr = int(std::lround(s.color.g * 255)), b = int(std::lround(s.color.b * 255));
-    QRgb c = qRgba(r, gr, b, 255);
-    while (used.count(c)) c = qRgba(r, gr, b = (b + 1) % 256, 255);
-    used[c] = 1;
+    Rgba c{uint8_t(std::lround(s.color.r * 255)), uint8_t(std::lround(s.color.g * 255)), uint8_t(std::lround(s.color.b * 255)), 255};
+    while (used.count(c)) c[2] = uint8_t((c[2] + 1) % 256);
+    used.insert(c);
     colourOf[{s.layer, s.labelValue}] = c;
-    table.entries().push_back({s.name, {uint8_t(qRed(c)), uint8_t(qGreen(c)), uint8_t(qBlue(c)), 255}, s.labelValue});
+    table.entries().push_back({s.name, c, s.labelValue});
   }
-  QImage slice(g.dims[0], g.dims[1], QImage::Format_ARGB32);
+  RgbaImage slice;
+  slice.width = g.dims[0];
+  slice.height = g.dims[1];
   for (int k = 0; k < g.dims[2]; ++k) {
-    slice.fill(0);
+    slice.pixels.assign(std::size_t(slice.width) * std::size_t(slice.height) * 4, 0);
     for (int l = 0; l < seg.layerCount(); ++l) {  // later layers on top, as the views draw them
       const uint8_t* labels = seg.layer(l).data<uint8_t>();
       for (int j = 0; j < g.dims[1]; ++j) {
-        QRgb* row = reinterpret_cast<QRgb*>(slice.scanLine(j));
+        uint8_t* row = slice.row(j);
         const uint8_t* src = labels + g.linearIndex(0, j, k);
         for (int i = 0; i < g.dims[0]; ++i)
-          if (src[i]) if (auto it = colourOf.find({l, src[i]}); it != colourOf.end()) row[i] = it->second;
+          if (src[i])
+            if (auto it = colourOf.find({l, src[i]}); it != colourOf.end()) std::copy(it->second.begin(), it->second.end(), row + 4 * i);
       }
     }
     const fs::path file = sliceDir / ("plane" + std::to_string(k) + ".png");
-    if (!slice.save(QString::fromStdString(file.string()), "PNG")) return fail(file.string() + ": cannot write the slice; check free space and permissions");
+    std::string writeError;
+    if (!writePngRgba(file.string(), slice, &writeError)) return fail(writeError);
   }
   if (!table.write((yaml.parent_path() / "labels.json").string(), error)) return false;
 

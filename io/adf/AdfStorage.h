@@ -15,7 +15,7 @@
 #include <array>
 #include <string>
 
-#include "io/DataSource.h"
+#include "io/common/LoadResult.h"
 
 namespace fivrs {
 

@@ -19,4 +19,5 @@ add_library(fivrs_io_dicom STATIC
   PixelDecoder.cpp PixelDecoder.h
   Jpeg2000Decoder.cpp Jpeg2000Decoder.h
   PixelConvert.h DcmtkAccess.h DicomTypes.h Parallel.h)
-target_link_libraries(fivrs_io_dicom PUBLIC fivrs_core PRIVATE fivrs_io_common DCMTK::DCMTK openjp2 Threads::Threads)
+target_link_libraries(fivrs_io_dicom PUBLIC fivrs_core fivrs_io_common PRIVATE DCMTK::DCMTK openjp2 Threads::Threads)
+fivrs_module_headers(fivrs_io_dicom io/dicom)

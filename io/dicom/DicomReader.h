@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "io/DataSource.h"
+#include "io/common/LoadResult.h"
 
 namespace fivrs {
 

@@ -22,7 +22,7 @@
 #include "Jpeg2000Decoder.h"
 #include "Parallel.h"
 #include "PixelConvert.h"
-#include "io/MemoryGuard.h"
+#include "io/common/MemoryGuard.h"
 
 namespace fivrs::dicom {
 

@@ -16,7 +16,7 @@
 // BitsAllocated (`truncated`) keeps the samples present and fills the rest, frames a codec
 // rejects (`decode-failed`) and slices missing from the series are filled with the minimum
 // of the decoded voxels. A volume is refused only when it does not fit in memory (MemAvailable,
-// checked with io/MemoryGuard before allocating) or when no frame at all could be decoded.
+// checked with io/common/MemoryGuard before allocating) or when no frame at all could be decoded.
 #include <memory>
 #include <string>
 #include <vector>

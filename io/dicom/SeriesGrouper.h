@@ -21,7 +21,7 @@
 
 #include "DicomTypes.h"
 #include "core/Dataset.h"
-#include "io/DataSource.h"
+#include "io/common/LoadResult.h"
 
 namespace fivrs::dicom {
 

@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <vector>
 
-#include "io/MemoryGuard.h"
+#include "io/common/MemoryGuard.h"
 
 namespace fivrs {
 

@@ -3,7 +3,7 @@
 // the qform/sform from NIfTI's RAS), which is what the rest of the workstation uses.
 #include <string>
 
-#include "io/DataSource.h"
+#include "io/common/LoadResult.h"
 
 namespace fivrs {
 

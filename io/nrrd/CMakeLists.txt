@@ -11,3 +11,4 @@ add_library(fivrs_io_nrrd STATIC
   NrrdReader.cpp NrrdReader.h
   NrrdWriter.cpp NrrdWriter.h)
 target_link_libraries(fivrs_io_nrrd PUBLIC fivrs_core fivrs_io_common PRIVATE ZLIB::ZLIB BZip2::BZip2)
+fivrs_module_headers(fivrs_io_nrrd io/nrrd)

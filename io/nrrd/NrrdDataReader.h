@@ -1,5 +1,5 @@
 #pragma once
-#include "io/MemoryGuard.h"
+#include "io/common/MemoryGuard.h"
 // The voxel payload of a NRRD file: where it is (after the header, or in detached files, with
 // line/byte skips), checks that the files can hold what the header declares before anything is
 // allocated, and the decoders (raw, gzip, bzip2, ascii, hex) that stream it into its final

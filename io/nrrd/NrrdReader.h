@@ -10,7 +10,7 @@
 // Everything that cannot be loaded gives LoadResult::error "<path>: <what>, <what to do>".
 #include <string>
 
-#include "io/DataSource.h"
+#include "io/common/LoadResult.h"
 
 namespace fivrs {
 

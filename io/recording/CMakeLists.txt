@@ -1,4 +1,5 @@
 # Session recording and reading (HDF5, INTERFACES.md "Recording"). Qt Core only; no widgets, no VTK.
+# It writes the simulation's streams (sim/streams), never the physics.
 if(NOT HDF5_FOUND)
   find_package(HDF5 REQUIRED COMPONENTS C CXX)
 endif()
@@ -18,8 +19,8 @@ add_library(fivrs_io_recording STATIC
   SessionNaming.cpp SessionNaming.h
   SessionRecorder.cpp SessionRecorder.h
   RecordingFileReader.cpp RecordingFileReader.h
-  SessionReader.cpp SessionReader.h
-  GazeSegmentation.cpp GazeSegmentation.h)
+  SessionReader.cpp SessionReader.h)
+fivrs_module_headers(fivrs_io_recording io/recording)
 target_compile_definitions(fivrs_io_recording PRIVATE FIVRS_VERSION="${PROJECT_VERSION}")
 # HDF5's headers are included by the public headers (H5Cpp.h in Hdf5Column.h...): PUBLIC.
 if(TARGET HDF5::HDF5)
@@ -33,9 +34,6 @@ find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
-target_link_libraries(fivrs_io_recording PUBLIC fivrs_sim fivrs_core Qt6::Core Threads::Threads)
+target_link_libraries(fivrs_io_recording PUBLIC fivrs_sim_streams fivrs_core Qt6::Core Threads::Threads)
 target_link_libraries(fivrs_io_recording PRIVATE PkgConfig::LIBDEFLATE PkgConfig::LZ4)
 
-# Replaying a recording onto its anatomy needs the readers of every format (fivrs_io).
-add_library(fivrs_io_replay STATIC ReplayCarving.cpp ReplayCarving.h RecordingMetrics.cpp RecordingMetrics.h)
-target_link_libraries(fivrs_io_replay PUBLIC fivrs_io_recording fivrs_io)

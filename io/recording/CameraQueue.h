@@ -10,7 +10,7 @@
 #include <mutex>
 
 #include "core/CameraFrame.h"
-#include "sim/Pose.h"
+#include "sim/streams/Pose.h"
 
 namespace fivrs::recording {
 

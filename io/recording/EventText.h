@@ -5,7 +5,7 @@
 #include <string>
 
 #include "RecordingMetadata.h"
-#include "sim/SimulationOutput.h"
+#include "sim/streams/SimulationOutput.h"
 
 namespace fivrs::recording {
 

@@ -15,10 +15,10 @@ namespace fivrs::recording {
 GazeWriter::GazeWriter(H5::H5File& file, const StorageLayout& layout)
     : GroupWriter(file, kGazeGroup),
       // ~120..200 rows/s from Pupil Capture: the pose layout's chunks suit them.
-      time_(column("time_stamp", kF64, 0, layout.continuous)),
-      norm_(column("norm_pos", kF64, 2, layout.continuous)),
-      confidence_(column("confidence", kF64, 0, layout.continuous)),
-      point3d_(column("gaze_point_3d", kF64, 3, layout.continuous)) {}
+      time_(column(column::kTimeStamp, kF64, 0, layout.continuous)),
+      norm_(column(column::kNormPos, kF64, 2, layout.continuous)),
+      confidence_(column(column::kConfidence, kF64, 0, layout.continuous)),
+      point3d_(column(column::kGazePoint3d, kF64, 3, layout.continuous)) {}
 
 void GazeWriter::add(const sim::GazeSample& s) {
   const double norm[2] = {s.normX, s.normY};
@@ -31,10 +31,10 @@ void GazeWriter::add(const sim::GazeSample& s) {
 
 PupilWriter::PupilWriter(H5::H5File& file, int eye, const StorageLayout& layout)
     : GroupWriter(file, std::string(kPupilGroupPrefix) + std::to_string(eye)),
-      time_(column("time_stamp", kF64, 0, layout.continuous)),
-      diameter_(column("diameter", kF64, 0, layout.continuous)),
-      confidence_(column("confidence", kF64, 0, layout.continuous)),
-      isMm_(column("diameter_is_mm", kU8, 0, layout.continuous)) {}
+      time_(column(column::kTimeStamp, kF64, 0, layout.continuous)),
+      diameter_(column(column::kDiameter, kF64, 0, layout.continuous)),
+      confidence_(column(column::kConfidence, kF64, 0, layout.continuous)),
+      isMm_(column(column::kDiameterIsMm, kU8, 0, layout.continuous)) {}
 
 void PupilWriter::add(const sim::PupilSample& s) {
   const uint8_t mm = s.millimetres ? 1 : 0;

@@ -15,7 +15,7 @@
 
 #include "GroupWriters.h"
 #include "StorageLayout.h"
-#include "sim/GazeSample.h"
+#include "sim/streams/GazeSample.h"
 
 namespace fivrs::recording {
 

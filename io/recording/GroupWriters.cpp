@@ -59,11 +59,11 @@ std::size_t GroupWriter::pendingRows() const { return columns_.empty() ? 0 : col
 
 RemovalWriter::RemovalWriter(H5::H5File& file, const StorageLayout& layout)
     : GroupWriter(file, kRemovalsGroup),
-      ijk_(column("voxel_removed", kI32, 3, layout.voxels)),
-      label_(column("voxel_label", kI32, 0, layout.voxels)),
-      layer_(column("voxel_layer", kI32, 0, layout.voxels)),
-      time_(column("voxel_time_stamp", kF64, 0, layout.voxelTimes)),
-      index_(column("event_index", kU64, 0, layout.voxels)) {}
+      ijk_(column(column::kVoxelRemoved, kI32, 3, layout.voxels)),
+      label_(column(column::kVoxelLabel, kI32, 0, layout.voxels)),
+      layer_(column(column::kVoxelLayer, kI32, 0, layout.voxels)),
+      time_(column(column::kVoxelTimeStamp, kF64, 0, layout.voxelTimes)),
+      index_(column(column::kEventIndex, kU64, 0, layout.voxels)) {}
 
 void RemovalWriter::add(const sim::VoxelRemoval& r) {
   const int32_t ijk[3] = {r.i, r.j, r.k};
@@ -76,11 +76,11 @@ void RemovalWriter::add(const sim::VoxelRemoval& r) {
 
 RestorationWriter::RestorationWriter(H5::H5File& file, const StorageLayout& layout)
     : GroupWriter(file, kRestorationsGroup),
-      ijk_(column("voxel_restored", kI32, 3, layout.voxels)),
-      label_(column("voxel_label", kI32, 0, layout.voxels)),
-      layer_(column("voxel_layer", kI32, 0, layout.voxels)),
-      time_(column("time_stamp", kF64, 0, layout.voxelTimes)),
-      before_(column("removals_before", kU64, 0, layout.voxels)) {}
+      ijk_(column(column::kVoxelRestored, kI32, 3, layout.voxels)),
+      label_(column(column::kVoxelLabel, kI32, 0, layout.voxels)),
+      layer_(column(column::kVoxelLayer, kI32, 0, layout.voxels)),
+      time_(column(column::kTimeStamp, kF64, 0, layout.voxelTimes)),
+      before_(column(column::kRemovalsBefore, kU64, 0, layout.voxels)) {}
 
 void RestorationWriter::add(const sim::VoxelRestoration& r) {
   const int32_t ijk[3] = {r.i, r.j, r.k};
@@ -93,9 +93,9 @@ void RestorationWriter::add(const sim::VoxelRestoration& r) {
 
 BurrWriter::BurrWriter(H5::H5File& file, const StorageLayout& layout)
     : GroupWriter(file, kBurrGroup),
-      size_(column("burr_size", kF64, 0, layout.sparse)),
-      type_(column("burr_type", fixedStringType(kBurrTypeBytes), 0, layout.sparse)),
-      time_(column("time_stamp", kF64, 0, layout.sparse)) {}
+      size_(column(column::kBurrSize, kF64, 0, layout.sparse)),
+      type_(column(column::kBurrType, fixedStringType(kBurrTypeBytes), 0, layout.sparse)),
+      time_(column(column::kTimeStamp, kF64, 0, layout.sparse)) {}
 
 void BurrWriter::add(double time, const sim::Burr& burr) {
   char type[kBurrTypeBytes];
@@ -107,8 +107,8 @@ void BurrWriter::add(double time, const sim::Burr& burr) {
 
 WrenchWriter::WrenchWriter(H5::H5File& file, const StorageLayout& layout, const Hdf5Column* sharedTime)
     : GroupWriter(file, kForceGroup),
-      wrench_(column("wrench", kF64, 6, layout.continuous)),
-      time_(sharedTime ? link("time_stamp", *sharedTime) : column("time_stamp", kF64, 0, layout.continuous)) {}
+      wrench_(column(column::kWrench, kF64, 6, layout.continuous)),
+      time_(sharedTime ? link(column::kTimeStamp, *sharedTime) : column(column::kTimeStamp, kF64, 0, layout.continuous)) {}
 
 void WrenchWriter::add(double time, const Vec3& force, const Vec3& torque) {
   const double w[6] = {force[0], force[1], force[2], torque[0], torque[1], torque[2]};
@@ -118,10 +118,10 @@ void WrenchWriter::add(double time, const Vec3& force, const Vec3& torque) {
 
 EventWriter::EventWriter(H5::H5File& file, const StorageLayout& layout)
     : GroupWriter(file, kEventsGroup),
-      time_(column("time_stamp", kF64, 0, layout.sparse)),
-      kind_(column("kind", fixedStringType(kEventKindBytes), 0, layout.sparse)),
-      value_(column("value", fixedStringType(kEventValueBytes), 0, layout.sparse)),
-      number_(column("value_number", kF64, 0, layout.sparse)) {}
+      time_(column(column::kTimeStamp, kF64, 0, layout.sparse)),
+      kind_(column(column::kKind, fixedStringType(kEventKindBytes), 0, layout.sparse)),
+      value_(column(column::kValue, fixedStringType(kEventValueBytes), 0, layout.sparse)),
+      number_(column(column::kValueNumber, kF64, 0, layout.sparse)) {}
 
 void EventWriter::add(double time, const std::string& kind, const std::string& value, double number) {
   char k[kEventKindBytes];
@@ -137,8 +137,8 @@ void EventWriter::add(double time, const std::string& kind, const std::string& v
 PoseWriter::PoseWriter(H5::H5File& file, const std::string& object, const StorageLayout& layout,
                        const Hdf5Column* sharedTime)
     : GroupWriter(file, std::string(kPosesGroup) + "/" + object),
-      time_(sharedTime ? link("time_stamp", *sharedTime) : column("time_stamp", kF64, 0, layout.continuous)),
-      pose_(column("pose", kF64, 7, layout.continuous)) {}
+      time_(sharedTime ? link(column::kTimeStamp, *sharedTime) : column(column::kTimeStamp, kF64, 0, layout.continuous)),
+      pose_(column(column::kPose, kF64, 7, layout.continuous)) {}
 
 void PoseWriter::add(double time, const sim::Pose& p) {
   const double row[7] = {p.position[0], p.position[1], p.position[2], p.rotation[0],

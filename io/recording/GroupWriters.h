@@ -10,7 +10,7 @@
 
 #include "Hdf5Column.h"
 #include "StorageLayout.h"
-#include "sim/SimulationOutput.h"
+#include "sim/streams/SimulationOutput.h"
 
 namespace fivrs::recording {
 

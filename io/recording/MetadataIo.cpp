@@ -49,25 +49,25 @@ std::string currentUtc() {
 
 void writeMetadata(H5::H5File& file, const RecordingMetadata& m, int fileIndex, const std::string& createdUtc) {
   H5::Group g = ensureGroup(file, kMetadataGroup);
-  writeAttribute(g, "schema", std::string(kSchemaName));
-  writeAttribute(g, "schema_version", int32_t{kSchemaVersion});
-  writeAttribute(g, "schema_extensions", std::string(kExtensions));
-  writeAttribute(g, "session_id", m.sessionId);
-  writeAttribute(g, "file_index", int32_t{fileIndex});
-  writeAttribute(g, "software_version", m.softwareVersion);
-  writeAttribute(g, "created_utc", createdUtc);
-  writeAttribute(g, "participant", m.participant);
-  writeAttribute(g, "anatomy", m.anatomy);
-  writeAttribute(g, "anatomy_sha256", m.anatomySha256);
-  writeAttribute(g, "batch_seconds", m.batchSeconds);
-  writeAttribute(g, "time_unit", std::string("s, simulation time since the session start"));
-  writeAttribute(g, "pose_layout", std::string("x, y, z (LPS mm), qx, qy, qz, qw"));
+  writeAttribute(g, attribute::kSchema, std::string(kSchemaName));
+  writeAttribute(g, attribute::kSchemaVersion, int32_t{kSchemaVersion});
+  writeAttribute(g, attribute::kSchemaExtensions, std::string(kExtensions));
+  writeAttribute(g, attribute::kSessionId, m.sessionId);
+  writeAttribute(g, attribute::kFileIndex, int32_t{fileIndex});
+  writeAttribute(g, attribute::kSoftwareVersion, m.softwareVersion);
+  writeAttribute(g, attribute::kCreatedUtc, createdUtc);
+  writeAttribute(g, attribute::kParticipant, m.participant);
+  writeAttribute(g, attribute::kAnatomy, m.anatomy);
+  writeAttribute(g, attribute::kAnatomySha256, m.anatomySha256);
+  writeAttribute(g, attribute::kBatchSeconds, m.batchSeconds);
+  writeAttribute(g, attribute::kTimeUnit, std::string("s, simulation time since the session start"));
+  writeAttribute(g, attribute::kPoseLayout, std::string("x, y, z (LPS mm), qx, qy, qz, qw"));
   const int32_t dims[3] = {m.geometry.dims[0], m.geometry.dims[1], m.geometry.dims[2]};
-  writeAttribute(g, "dims", dims, {3});
-  writeAttribute(g, "spacing_mm", m.geometry.spacing.data(), {3});
-  writeAttribute(g, "origin", m.geometry.origin.data(), {3});
+  writeAttribute(g, attribute::kDims, dims, {3});
+  writeAttribute(g, attribute::kSpacingMm, m.geometry.spacing.data(), {3});
+  writeAttribute(g, attribute::kOrigin, m.geometry.origin.data(), {3});
   // Row-major 3x3; column c is the LPS direction of index axis c (ImageGeometry).
-  writeAttribute(g, "direction", m.geometry.direction.data(), {3, 3});
+  writeAttribute(g, attribute::kDirection, m.geometry.direction.data(), {3, 3});
 
   std::vector<SegmentRow> rows(m.segments.size());
   for (std::size_t n = 0; n < rows.size(); ++n) {
@@ -86,25 +86,25 @@ FileMetadata readMetadata(const H5::H5File& file) {
   H5::Group g = file.openGroup(kMetadataGroup);
   FileMetadata out;
   RecordingMetadata& m = out.meta;
-  const std::string schema = hasAttribute(g, "schema") ? readStringAttribute(g, "schema") : std::string();
+  const std::string schema = hasAttribute(g, attribute::kSchema) ? readStringAttribute(g, attribute::kSchema) : std::string();
   if (schema != kSchemaName)
     throw std::runtime_error("/metadata schema is '" + schema + "', not '" + kSchemaName + "'");
-  m.schemaVersion = static_cast<int>(readNumberAttribute(g, "schema_version", 1)[0]);
+  m.schemaVersion = static_cast<int>(readNumberAttribute(g, attribute::kSchemaVersion, 1)[0]);
   if (m.schemaVersion < 1 || m.schemaVersion > kSchemaVersion)
     throw std::runtime_error("schema_version " + std::to_string(m.schemaVersion) + " is not supported (this build reads 1.." +
                              std::to_string(kSchemaVersion) + ")");
-  m.sessionId = readStringAttribute(g, "session_id");
-  out.fileIndex = static_cast<int>(readNumberAttribute(g, "file_index", 1)[0]);
-  m.softwareVersion = readStringAttribute(g, "software_version");
-  m.createdUtc = readStringAttribute(g, "created_utc");
-  m.participant = readStringAttribute(g, "participant");
-  m.anatomy = readStringAttribute(g, "anatomy");
-  m.anatomySha256 = readStringAttribute(g, "anatomy_sha256");
-  if (hasAttribute(g, "batch_seconds")) m.batchSeconds = readNumberAttribute(g, "batch_seconds", 1)[0];
-  const std::vector<double> dims = readNumberAttribute(g, "dims", 3);
-  const std::vector<double> spacing = readNumberAttribute(g, "spacing_mm", 3);
-  const std::vector<double> origin = readNumberAttribute(g, "origin", 3);
-  const std::vector<double> direction = readNumberAttribute(g, "direction", 9);
+  m.sessionId = readStringAttribute(g, attribute::kSessionId);
+  out.fileIndex = static_cast<int>(readNumberAttribute(g, attribute::kFileIndex, 1)[0]);
+  m.softwareVersion = readStringAttribute(g, attribute::kSoftwareVersion);
+  m.createdUtc = readStringAttribute(g, attribute::kCreatedUtc);
+  m.participant = readStringAttribute(g, attribute::kParticipant);
+  m.anatomy = readStringAttribute(g, attribute::kAnatomy);
+  m.anatomySha256 = readStringAttribute(g, attribute::kAnatomySha256);
+  if (hasAttribute(g, attribute::kBatchSeconds)) m.batchSeconds = readNumberAttribute(g, attribute::kBatchSeconds, 1)[0];
+  const std::vector<double> dims = readNumberAttribute(g, attribute::kDims, 3);
+  const std::vector<double> spacing = readNumberAttribute(g, attribute::kSpacingMm, 3);
+  const std::vector<double> origin = readNumberAttribute(g, attribute::kOrigin, 3);
+  const std::vector<double> direction = readNumberAttribute(g, attribute::kDirection, 9);
   for (int a = 0; a < 3; ++a) {
     m.geometry.dims[a] = static_cast<int>(dims[a]);
     m.geometry.spacing[a] = spacing[a];

@@ -5,8 +5,8 @@
 #include <vector>
 
 #include "RecordingMetadata.h"
-#include "sim/GazeSample.h"
-#include "sim/SimulationOutput.h"
+#include "sim/streams/GazeSample.h"
+#include "sim/streams/SimulationOutput.h"
 
 namespace fivrs::recording {
 

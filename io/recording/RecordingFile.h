@@ -23,7 +23,7 @@
 #include "RecordingMetadata.h"
 #include "StorageLayout.h"
 #include "VisionWriter.h"
-#include "sim/SimulationOutput.h"
+#include "sim/streams/SimulationOutput.h"
 
 namespace fivrs::recording {
 

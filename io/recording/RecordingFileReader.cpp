@@ -94,12 +94,12 @@ void noteUneven(const GroupReader& g, const std::string& path, Recording& out) {
 
 void readRemovals(const H5::H5File& f, const std::string& path, const RecordingMetadata& meta, Recording& out) {
   GroupReader g(f, path, kRemovalsGroup);
-  const auto ijk = g.numbers<int32_t>("voxel_removed", 3, H5::PredType::NATIVE_INT32);
-  const auto label = g.numbers<int32_t>("voxel_label", 0, H5::PredType::NATIVE_INT32);
-  const auto time = g.numbers<double>("voxel_time_stamp", 0, H5::PredType::NATIVE_DOUBLE);
-  const auto index = g.numbers<uint64_t>("event_index", 0, H5::PredType::NATIVE_UINT64);
+  const auto ijk = g.numbers<int32_t>(column::kVoxelRemoved, 3, H5::PredType::NATIVE_INT32);
+  const auto label = g.numbers<int32_t>(column::kVoxelLabel, 0, H5::PredType::NATIVE_INT32);
+  const auto time = g.numbers<double>(column::kVoxelTimeStamp, 0, H5::PredType::NATIVE_DOUBLE);
+  const auto index = g.numbers<uint64_t>(column::kEventIndex, 0, H5::PredType::NATIVE_UINT64);
   // voxel_layer is ours; a file from elsewhere without it means one layer.
-  const auto layer = g.has("voxel_layer") ? g.numbers<int32_t>("voxel_layer", 0, H5::PredType::NATIVE_INT32)
+  const auto layer = g.has(column::kVoxelLayer) ? g.numbers<int32_t>(column::kVoxelLayer, 0, H5::PredType::NATIVE_INT32)
                                           : std::vector<int32_t>(g.rows(), 0);
   const std::size_t n = std::min(g.rows(), layer.size());
   for (std::size_t r = 0; r < n; ++r) {
@@ -120,11 +120,11 @@ void readRemovals(const H5::H5File& f, const std::string& path, const RecordingM
 void readRestorations(const H5::H5File& f, const std::string& path, Recording& out) {
   if (!pathExists(f, kRestorationsGroup)) return;  // an extension: absent in files from elsewhere
   GroupReader g(f, path, kRestorationsGroup);
-  const auto ijk = g.numbers<int32_t>("voxel_restored", 3, H5::PredType::NATIVE_INT32);
-  const auto label = g.numbers<int32_t>("voxel_label", 0, H5::PredType::NATIVE_INT32);
-  const auto layer = g.numbers<int32_t>("voxel_layer", 0, H5::PredType::NATIVE_INT32);
-  const auto time = g.numbers<double>("time_stamp", 0, H5::PredType::NATIVE_DOUBLE);
-  const auto before = g.numbers<uint64_t>("removals_before", 0, H5::PredType::NATIVE_UINT64);
+  const auto ijk = g.numbers<int32_t>(column::kVoxelRestored, 3, H5::PredType::NATIVE_INT32);
+  const auto label = g.numbers<int32_t>(column::kVoxelLabel, 0, H5::PredType::NATIVE_INT32);
+  const auto layer = g.numbers<int32_t>(column::kVoxelLayer, 0, H5::PredType::NATIVE_INT32);
+  const auto time = g.numbers<double>(column::kTimeStamp, 0, H5::PredType::NATIVE_DOUBLE);
+  const auto before = g.numbers<uint64_t>(column::kRemovalsBefore, 0, H5::PredType::NATIVE_UINT64);
   for (std::size_t r = 0; r < g.rows(); ++r) {
     sim::VoxelRestoration v;
     v.time = time[r];
@@ -141,9 +141,9 @@ void readRestorations(const H5::H5File& f, const std::string& path, Recording& o
 
 void readBurrs(const H5::H5File& f, const std::string& path, Recording& out) {
   GroupReader g(f, path, kBurrGroup);
-  const auto size = g.numbers<double>("burr_size", 0, H5::PredType::NATIVE_DOUBLE);
-  const auto type = g.strings("burr_type");
-  const auto time = g.numbers<double>("time_stamp", 0, H5::PredType::NATIVE_DOUBLE);
+  const auto size = g.numbers<double>(column::kBurrSize, 0, H5::PredType::NATIVE_DOUBLE);
+  const auto type = g.strings(column::kBurrType);
+  const auto time = g.numbers<double>(column::kTimeStamp, 0, H5::PredType::NATIVE_DOUBLE);
   for (std::size_t r = 0; r < g.rows(); ++r) {
     const auto parsed = sim::parseBurrType(type[r]);
     if (!parsed) throw std::runtime_error(path + ": burr_change/burr_type '" + type[r] + "' is not cutting or diamond");
@@ -154,8 +154,8 @@ void readBurrs(const H5::H5File& f, const std::string& path, Recording& out) {
 
 void readWrenches(const H5::H5File& f, const std::string& path, Recording& out) {
   GroupReader g(f, path, kForceGroup);
-  const auto w = g.numbers<double>("wrench", 6, H5::PredType::NATIVE_DOUBLE);
-  const auto time = g.numbers<double>("time_stamp", 0, H5::PredType::NATIVE_DOUBLE);
+  const auto w = g.numbers<double>(column::kWrench, 6, H5::PredType::NATIVE_DOUBLE);
+  const auto time = g.numbers<double>(column::kTimeStamp, 0, H5::PredType::NATIVE_DOUBLE);
   for (std::size_t r = 0; r < g.rows(); ++r)
     out.wrenches.push_back({time[r], {w[6 * r], w[6 * r + 1], w[6 * r + 2]}, {w[6 * r + 3], w[6 * r + 4], w[6 * r + 5]}});
   noteUneven(g, path, out);
@@ -163,10 +163,10 @@ void readWrenches(const H5::H5File& f, const std::string& path, Recording& out) 
 
 void readEvents(const H5::H5File& f, const std::string& path, Recording& out) {
   GroupReader g(f, path, kEventsGroup);
-  const auto time = g.numbers<double>("time_stamp", 0, H5::PredType::NATIVE_DOUBLE);
-  const auto kind = g.strings("kind");
-  const auto value = g.strings("value");
-  const auto number = g.has("value_number") ? g.numbers<double>("value_number", 0, H5::PredType::NATIVE_DOUBLE)
+  const auto time = g.numbers<double>(column::kTimeStamp, 0, H5::PredType::NATIVE_DOUBLE);
+  const auto kind = g.strings(column::kKind);
+  const auto value = g.strings(column::kValue);
+  const auto number = g.has(column::kValueNumber) ? g.numbers<double>(column::kValueNumber, 0, H5::PredType::NATIVE_DOUBLE)
                                             : std::vector<double>(g.rows(), 0.0);
   for (std::size_t r = 0; r < std::min(g.rows(), number.size()); ++r) out.events.push_back({time[r], kind[r], value[r], number[r]});
   noteUneven(g, path, out);
@@ -175,8 +175,8 @@ void readEvents(const H5::H5File& f, const std::string& path, Recording& out) {
 void readPoses(const H5::H5File& f, const std::string& path, const char* object, std::vector<PoseSample>& poses,
                Recording& out) {
   GroupReader g(f, path, std::string(kPosesGroup) + "/" + object);
-  const auto time = g.numbers<double>("time_stamp", 0, H5::PredType::NATIVE_DOUBLE);
-  const auto p = g.numbers<double>("pose", 7, H5::PredType::NATIVE_DOUBLE);
+  const auto time = g.numbers<double>(column::kTimeStamp, 0, H5::PredType::NATIVE_DOUBLE);
+  const auto p = g.numbers<double>(column::kPose, 7, H5::PredType::NATIVE_DOUBLE);
   for (std::size_t r = 0; r < g.rows(); ++r) {
     const double* q = &p[7 * r];
     PoseSample s;
@@ -193,11 +193,11 @@ void readGaze(const H5::H5File& f, const std::string& path, Recording& out) {
   if (!pathExists(f, kGazeDataGroup)) return;
   if (pathExists(f, kGazeGroup)) {
     GroupReader g(f, path, kGazeGroup);
-    const auto time = g.numbers<double>("time_stamp", 0, H5::PredType::NATIVE_DOUBLE);
-    const auto norm = g.numbers<double>("norm_pos", 2, H5::PredType::NATIVE_DOUBLE);
-    const auto confidence = g.numbers<double>("confidence", 0, H5::PredType::NATIVE_DOUBLE);
+    const auto time = g.numbers<double>(column::kTimeStamp, 0, H5::PredType::NATIVE_DOUBLE);
+    const auto norm = g.numbers<double>(column::kNormPos, 2, H5::PredType::NATIVE_DOUBLE);
+    const auto confidence = g.numbers<double>(column::kConfidence, 0, H5::PredType::NATIVE_DOUBLE);
     // Optional in INTERFACES.md: NaN rows (or no dataset) where the tracker sent no 3D point.
-    const auto point = g.has("gaze_point_3d") ? g.numbers<double>("gaze_point_3d", 3, H5::PredType::NATIVE_DOUBLE)
+    const auto point = g.has(column::kGazePoint3d) ? g.numbers<double>(column::kGazePoint3d, 3, H5::PredType::NATIVE_DOUBLE)
                                               : std::vector<double>(3 * g.rows(), NAN);
     for (std::size_t r = 0; r < g.rows(); ++r) {
       sim::GazeSample s;
@@ -220,11 +220,11 @@ void readGaze(const H5::H5File& f, const std::string& path, Recording& out) {
     const long eye = std::strtol(name.c_str() + prefix.size(), &end, 10);
     if (end == name.c_str() + prefix.size() || *end != '\0') continue;  // not pupil_<number>
     GroupReader g(f, path, std::string(kGazeDataGroup) + "/" + name);
-    const auto time = g.numbers<double>("time_stamp", 0, H5::PredType::NATIVE_DOUBLE);
-    const auto diameter = g.numbers<double>("diameter", 0, H5::PredType::NATIVE_DOUBLE);
-    const auto confidence = g.numbers<double>("confidence", 0, H5::PredType::NATIVE_DOUBLE);
+    const auto time = g.numbers<double>(column::kTimeStamp, 0, H5::PredType::NATIVE_DOUBLE);
+    const auto diameter = g.numbers<double>(column::kDiameter, 0, H5::PredType::NATIVE_DOUBLE);
+    const auto confidence = g.numbers<double>(column::kConfidence, 0, H5::PredType::NATIVE_DOUBLE);
     // Ours: without it (a file from elsewhere) the unit is unknown; Pupil's 3D detector gives mm.
-    const auto mm = g.has("diameter_is_mm") ? g.numbers<uint8_t>("diameter_is_mm", 0, H5::PredType::NATIVE_UINT8)
+    const auto mm = g.has(column::kDiameterIsMm) ? g.numbers<uint8_t>(column::kDiameterIsMm, 0, H5::PredType::NATIVE_UINT8)
                                             : std::vector<uint8_t>(g.rows(), 1);
     for (std::size_t r = 0; r < std::min(g.rows(), mm.size()); ++r)
       out.pupil.push_back({time[r], int(eye), diameter[r], mm[r] != 0, confidence[r]});

@@ -32,6 +32,57 @@ inline constexpr const char* kPupilGroupPrefix = "/gaze_data/pupil_";  // + eye 
 // segm (N,H,W,3) uint8, depth (N,H,W) float32, time (N).
 inline constexpr const char* kVisionGroup = "/vision_data/continuous_data";
 
+// Dataset (column) names inside the groups above: the writers create them, the readers open them
+// by these names and nothing else.
+namespace column {
+inline constexpr const char* kTimeStamp = "time_stamp";  // every group's time, s on the session clock
+inline constexpr const char* kVoxelRemoved = "voxel_removed";  // (N,3) i,j,k of the anatomy grid
+inline constexpr const char* kVoxelRestored = "voxel_restored";  // (N,3), extension
+inline constexpr const char* kVoxelLabel = "voxel_label";
+inline constexpr const char* kVoxelLayer = "voxel_layer";
+inline constexpr const char* kVoxelTimeStamp = "voxel_time_stamp";
+inline constexpr const char* kEventIndex = "event_index";
+inline constexpr const char* kRemovalsBefore = "removals_before";
+inline constexpr const char* kBurrSize = "burr_size";
+inline constexpr const char* kBurrType = "burr_type";
+inline constexpr const char* kWrench = "wrench";  // (N,6) force and torque
+inline constexpr const char* kKind = "kind";
+inline constexpr const char* kValue = "value";
+inline constexpr const char* kValueNumber = "value_number";
+inline constexpr const char* kPose = "pose";  // (N,7) x, y, z, qx, qy, qz, qw
+inline constexpr const char* kNormPos = "norm_pos";
+inline constexpr const char* kConfidence = "confidence";
+inline constexpr const char* kGazePoint3d = "gaze_point_3d";
+inline constexpr const char* kDiameter = "diameter";
+inline constexpr const char* kDiameterIsMm = "diameter_is_mm";
+inline constexpr const char* kLeftImage = "l_img";  // vision: (N,H,W,3) uint8
+inline constexpr const char* kRightImage = "r_img";
+inline constexpr const char* kSegmentationImage = "segm";
+inline constexpr const char* kDepthImage = "depth";  // vision: (N,H,W) float32, mm
+inline constexpr const char* kVisionTime = "time";  // vision: (N) s
+}  // namespace column
+
+// Attributes of kMetadataGroup (MetadataIo.cpp writes and reads them).
+namespace attribute {
+inline constexpr const char* kAnatomy = "anatomy";
+inline constexpr const char* kAnatomySha256 = "anatomy_sha256";
+inline constexpr const char* kBatchSeconds = "batch_seconds";
+inline constexpr const char* kCreatedUtc = "created_utc";
+inline constexpr const char* kDims = "dims";
+inline constexpr const char* kDirection = "direction";
+inline constexpr const char* kFileIndex = "file_index";
+inline constexpr const char* kOrigin = "origin";
+inline constexpr const char* kParticipant = "participant";
+inline constexpr const char* kPoseLayout = "pose_layout";
+inline constexpr const char* kSchema = "schema";
+inline constexpr const char* kSchemaExtensions = "schema_extensions";
+inline constexpr const char* kSchemaVersion = "schema_version";
+inline constexpr const char* kSessionId = "session_id";
+inline constexpr const char* kSoftwareVersion = "software_version";
+inline constexpr const char* kSpacingMm = "spacing_mm";
+inline constexpr const char* kTimeUnit = "time_unit";
+}  // namespace attribute
+
 // Fixed-length string columns. SWMR writing cannot safely append variable-length data (the
 // global heap it lives in is outside SWMR's flush ordering), so event and burr strings are
 // NUL-padded fixed-size fields; longer text is cut at a UTF-8 character boundary.

@@ -26,8 +26,8 @@
 #include "CameraQueue.h"
 #include "RecordingMetadata.h"
 #include "StorageLayout.h"
-#include "sim/GazeQueue.h"
-#include "sim/SimulationChannel.h"
+#include "sim/streams/GazeQueue.h"
+#include "sim/streams/SimulationChannel.h"
 
 namespace fivrs::recording {
 

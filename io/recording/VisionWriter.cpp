@@ -10,14 +10,14 @@ namespace fivrs::recording {
 VisionWriter::VisionWriter(H5::H5File& file, int width, int height, CameraCompression compression, bool viaHdf5)
     : width_(width), height_(height), compressor_(ChunkCompressor::make(compression)), viaHdf5_(viaHdf5) {
   group_ = ensureGroup(file, kVisionGroup);
-  left_ = create(group_, "l_img", H5::PredType::NATIVE_UINT8, 3);
-  right_ = create(group_, "r_img", H5::PredType::NATIVE_UINT8, 3);
-  segm_ = create(group_, "segm", H5::PredType::NATIVE_UINT8, 3);
-  depth_ = create(group_, "depth", H5::PredType::NATIVE_FLOAT, 0);
+  left_ = create(group_, column::kLeftImage, H5::PredType::NATIVE_UINT8, 3);
+  right_ = create(group_, column::kRightImage, H5::PredType::NATIVE_UINT8, 3);
+  segm_ = create(group_, column::kSegmentationImage, H5::PredType::NATIVE_UINT8, 3);
+  depth_ = create(group_, column::kDepthImage, H5::PredType::NATIVE_FLOAT, 0);
   const hsize_t dims[1] = {0}, maxDims[1] = {H5S_UNLIMITED}, chunk[1] = {64};
   H5::DSetCreatPropList p;
   p.setChunk(1, chunk);
-  time_ = group_.createDataSet("time", H5::PredType::NATIVE_DOUBLE, H5::DataSpace(1, dims, maxDims), p);
+  time_ = group_.createDataSet(column::kVisionTime, H5::PredType::NATIVE_DOUBLE, H5::DataSpace(1, dims, maxDims), p);
 }
 
 VisionWriter::~VisionWriter() = default;

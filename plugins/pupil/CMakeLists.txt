@@ -13,6 +13,7 @@ add_library(fivrs_eyetracker_pupil MODULE
   PupilTracker.cpp PupilTracker.h
   PupilRemote.cpp PupilRemote.h
   PupilDecoder.cpp PupilDecoder.h)
+fivrs_module_headers(fivrs_eyetracker_pupil plugins/pupil)
 target_include_directories(fivrs_eyetracker_pupil SYSTEM PRIVATE ${FIVRS_MSGPACK_INCLUDE_DIR})
 # Header-only msgpack without Boost (its CMake package would require Boost).
 target_compile_definitions(fivrs_eyetracker_pupil PRIVATE MSGPACK_NO_BOOST)

@@ -14,7 +14,7 @@
 #include <cstddef>
 #include <string_view>
 
-#include "sim/GazeSample.h"
+#include "sim/streams/GazeSample.h"
 
 namespace fivrs::eyetracking::pupil {
 

@@ -20,7 +20,7 @@
 #include <thread>
 
 #include "plugins/EyeTracker.h"
-#include "sim/GazeQueue.h"
+#include "sim/streams/GazeQueue.h"
 
 namespace fivrs::eyetracking::pupil {
 

@@ -2,13 +2,8 @@ fivrs_add_test(test_main_window SOURCES test_main_window.cpp LIBS fivrs_app GUI)
 fivrs_add_test(test_dicom_browser SOURCES test_dicom_browser.cpp LIBS fivrs_app GUI)
 fivrs_add_test(test_drill_sound_player SOURCES test_drill_sound_player.cpp LIBS fivrs_app)
 fivrs_add_test(test_drill_session SOURCES test_drill_session.cpp LIBS fivrs_app GUI)
-# fivrs-cli drill / replay / render --carve, in-process (the commands' sources, the CLI's libraries).
-fivrs_add_test(test_cli_drill
-  SOURCES test_cli_drill.cpp ${FIVRS_SOURCE_DIR}/app/cli/DrillCommand.cpp ${FIVRS_SOURCE_DIR}/app/cli/ReplayCommand.cpp
-          ${FIVRS_SOURCE_DIR}/app/cli/MetricsCommand.cpp
-          ${FIVRS_SOURCE_DIR}/app/cli/RenderCommand.cpp
-  LIBS fivrs_vtk fivrs_io fivrs_sim fivrs_io_replay nlohmann_json::nlohmann_json GUI)
-target_include_directories(test_cli_drill PRIVATE ${FIVRS_SOURCE_DIR}/app/cli)
+# fivrs-cli drill / replay / render --carve, in-process (the CLI's command library).
+fivrs_add_test(test_cli_drill SOURCES test_cli_drill.cpp LIBS fivrs_cli_commands nlohmann_json::nlohmann_json GUI)
 fivrs_add_test(test_metrics_dock SOURCES test_metrics_dock.cpp LIBS fivrs_app GUI)
 fivrs_add_test(test_run_responsively SOURCES test_run_responsively.cpp LIBS fivrs_app GUI)
 # Replay: the incremental carving against removedMaskAt, headless; the Recordings dock under Xvfb.

@@ -12,7 +12,7 @@
 #include "io/DataSource.h"
 #include "io/DatasetWriter.h"
 #include "io/recording/RecordingMetadata.h"
-#include "io/recording/ReplayCarving.h"
+#include "io/replay/ReplayCarving.h"
 #include "io/recording/SessionRecorder.h"
 #include "sim/DrillSimulation.h"
 #include "sim/Scenario.h"

@@ -11,11 +11,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "DrillCommand.h"
+#include "app/cli/DrillCommand.h"
 #include "ImageCompare.h"
-#include "MetricsCommand.h"
-#include "RenderCommand.h"
-#include "ReplayCommand.h"
+#include "app/cli/MetricsCommand.h"
+#include "app/cli/RenderCommand.h"
+#include "app/cli/ReplayCommand.h"
 #include "io/DataSource.h"
 #include "io/DatasetWriter.h"
 #include "io/Sha256.h"

@@ -6,7 +6,7 @@
 #include <QtTest>
 
 #include "app/DicomBrowserDock.h"
-#include "core/Document.h"
+#include "model/Document.h"
 #include "support/GuiTestMain.h"
 
 using namespace fivrs;

@@ -12,7 +12,7 @@
 #include "app/DrillSession.h"
 #include "app/MetricsDock.h"
 #include "app/MainWindow.h"
-#include "core/Document.h"
+#include "model/Document.h"
 #include "devices/InputMixer.h"
 #include "devices/SimulatedHapticDevice.h"
 #include "io/DataSource.h"

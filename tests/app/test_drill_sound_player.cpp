@@ -1,6 +1,7 @@
 // The drill sound player on whatever audio this machine has (usually none): construction and
 // every call are harmless, availability is reported consistently, and where a device exists
 // the sink really pulls samples.
+#include <QPointer>
 #include <QSignalSpy>
 #include <QtTest>
 
@@ -81,10 +82,12 @@ class TestDrillSoundPlayer : public QObject {
     DrillSoundPlayer player;
     player.setRunning(true);
     std::atomic<bool> stop{false};
+    double lastForce = -1;
     // The haptic loop writes the force at 1 kHz while the GUI toggles the rest.
     std::thread haptic([&] {
       for (int i = 0; !stop.load(); ++i) {
-        player.setCuttingForce(0.01 * (i % 400));
+        lastForce = 0.01 * (i % 400 + 1);
+        player.setCuttingForce(lastForce);
         std::this_thread::sleep_for(std::chrono::milliseconds(1));
       }
     });
@@ -95,23 +98,37 @@ class TestDrillSoundPlayer : public QObject {
     }
     stop = true;
     haptic.join();
+    // The last value each side wrote is the one that stuck.
+    QVERIFY(lastForce > 0);
+    QCOMPARE(player.cuttingForce(), lastForce);
+    QVERIFY(!player.muted());  // i = 19 unmuted
+    QVERIFY(player.running());
     verifyConsistent(player);
   }
 
   void quickCreateAndDestroy() {
     // Destroyed before the audio thread even started the sink, and several at once.
+    // ASan/LSan check the teardowns; here each player keeps its own state meanwhile.
     for (int i = 0; i < 5; ++i) {
       DrillSoundPlayer player;
       player.setRunning(true);
+      QVERIFY(player.running());
     }
     std::vector<std::unique_ptr<DrillSoundPlayer>> players;
     for (int i = 0; i < 3; ++i) players.push_back(std::make_unique<DrillSoundPlayer>());
+    players[1]->setMuted(true);
     QTest::qWait(50);
     for (auto& p : players) verifyConsistent(*p);
+    QVERIFY(!players[0]->muted() && players[1]->muted() && !players[2]->muted());
     players.clear();
-    QObject parent;
-    auto* child = new DrillSoundPlayer({}, &parent);  // owned by a QObject parent, like in the app
-    child->playWarningCue();
+    QPointer<DrillSoundPlayer> child;
+    {
+      QObject parent;
+      child = new DrillSoundPlayer({}, &parent);  // owned by a QObject parent, like in the app
+      child->playWarningCue();
+      verifyConsistent(*child);
+    }
+    QVERIFY(child.isNull());  // went with its parent
   }
 };
 

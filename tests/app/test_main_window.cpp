@@ -9,8 +9,8 @@
 
 #include "ImageCompare.h"
 #include "app/MainWindow.h"
-#include "core/Document.h"
-#include "core/SegmentTableModel.h"
+#include "model/Document.h"
+#include "model/SegmentTableModel.h"
 #include "support/GuiTestMain.h"
 #include "widgets/SegmentsPanel.h"
 #include "widgets/SliceView.h"

@@ -18,8 +18,8 @@
 #include "app/MainWindow.h"
 #include "app/RecordingsDock.h"
 #include "app/ReplayModel.h"
-#include "core/Document.h"
-#include "io/recording/ReplayCarving.h"
+#include "model/Document.h"
+#include "io/replay/ReplayCarving.h"
 #include "support/GuiTestMain.h"
 #include "widgets/View3DWidget.h"
 

@@ -12,7 +12,7 @@
 
 #include "ReplayFixtures.h"
 #include "app/ReplayModel.h"
-#include "io/recording/ReplayCarving.h"
+#include "io/replay/ReplayCarving.h"
 #include "io/recording/SessionReader.h"
 
 using namespace fivrs;

@@ -31,7 +31,8 @@ class TestDevicesMonitor : public QObject {
     QCOMPARE(backend.count(), 1);
     QVERIFY(!monitor.backendDescription().isEmpty());
     qInfo("backend: %s", qPrintable(monitor.backendDescription()));
-    QTest::qWait(700);  // a few enumerations (or hotplug waits)
+    monitor.rescan();  // a few enumerations, now rather than after a sleep
+    monitor.rescan();
     // A developer machine may have a real SpaceMouse or pedal; each must be in a sane state.
     for (InputDevice* d : monitor.devices()) QVERIFY(!d->id().isEmpty());
     monitor.stop();
@@ -41,18 +42,37 @@ class TestDevicesMonitor : public QObject {
     monitor.stop();  // twice: harmless
   }
 
+  // start() twice adopts a device once; stop and start again keep it; destroying the monitor
+  // while it runs with a device open is clean (ASan checks the teardown).
   void restartAndDestroyWhileRunning() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("js0"));
+    QCOMPARE(::mkfifo(path.toLocal8Bit().constData(), 0600), 0);
+    const int writer = ::open(path.toLocal8Bit().constData(), O_RDWR);
+    QVERIFY(writer >= 0);
     DeviceMonitorOptions o;
-    o.joystickDir = QStringLiteral("/nonexistent/input");
+    o.hid = false;
+    o.libusbHotplug = false;
+    o.joystickDir = dir.path();
+    o.pollIntervalMs = 50;
     for (int i = 0; i < 3; ++i) {
       DeviceMonitor monitor(o);
+      QSignalSpy added(&monitor, &DeviceMonitor::deviceAdded);
       monitor.start();
       monitor.start();  // idempotent
-      QTest::qWait(50);
+      QVERIFY(monitor.isRunning());
+      QTRY_COMPARE(monitor.devices().size(), qsizetype(1));
+      QVERIFY(monitor.devices().at(0)->isConnected());
       monitor.stop();
+      QVERIFY(!monitor.isRunning());
       monitor.start();
+      QVERIFY(monitor.isRunning());
+      monitor.rescan();  // two more enumerations: the same node is not adopted again
+      monitor.rescan();
+      QCOMPARE(monitor.devices().size(), qsizetype(1));
+      QCOMPARE(added.count(), 1);
     }  // destroyed running
-    QVERIFY(true);
+    ::close(writer);
   }
 
   void missingHotplugFallsBackToPolling() {

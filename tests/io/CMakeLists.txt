@@ -1,4 +1,5 @@
 fivrs_add_test(test_demo_temporal_bone SOURCES test_demo_temporal_bone.cpp LIBS fivrs_io)
+fivrs_add_test(test_file_formats SOURCES test_file_formats.cpp LIBS fivrs_io)
 add_subdirectory(nrrd)
 add_subdirectory(dicom)
 add_subdirectory(adf)

@@ -25,4 +25,5 @@ fivrs_add_test(test_pupil_decoder
   SOURCES test_pupil_decoder.cpp ${FIVRS_SOURCE_DIR}/plugins/pupil/PupilDecoder.cpp
   LIBS fivrs_eyetracking_interface)
 target_include_directories(test_pupil_decoder SYSTEM PRIVATE ${FIVRS_MSGPACK_INCLUDE_DIR})
+target_include_directories(test_pupil_decoder PRIVATE ${CMAKE_BINARY_DIR}/include/fivrs_eyetracker_pupil)
 target_compile_definitions(test_pupil_decoder PRIVATE MSGPACK_NO_BOOST)

@@ -67,7 +67,8 @@ class TestPupilTracker : public QObject {
     QCOMPARE(QString::fromStdString(tracker->describe()), QString("Pupil Capture at tcp://127.0.0.1:%1").arg(port));
     tracker->start(clock);
     QVERIFY2(waitForState(*tracker, TrackerState::Connected, 8000), tracker->status().message.c_str());
-    QTest::qWait(1500);
+    // At least 100 gaze samples (120 Hz from the stand-in) before looking at them.
+    QTRY_VERIFY_WITH_TIMEOUT(tracker->status().gazeSamples >= 100, 8000);
     sim::GazeBatch b;
     tracker->takeSamples(b);
     const double now = clock();
@@ -176,6 +177,7 @@ class TestPupilTracker : public QObject {
     tracker->takeSamples(before);
     for (const sim::GazeSample& g : before.gaze) QVERIFY(g.time < killedAt + 0.05);
     const uint64_t countAtLoss = tracker->status().gazeSamples;
+    // Nothing arrives while it is away: a wait that asserts an absence (no event to wait for).
     QTest::qWait(500);
     QCOMPARE(tracker->status().gazeSamples, countAtLoss);
     QVERIFY(tracker->status().state == TrackerState::Reconnecting);
@@ -211,7 +213,8 @@ class TestPupilTracker : public QObject {
     tracker->start([mono0] { return monotonicSeconds() - mono0; });
     QVERIFY(timer.elapsed() < 200);
     QCOMPARE(tracker->status().state, TrackerState::Connecting);
-    QTest::qWait(1500);
+    // The first request times out (1 s) and says so; it stays connecting meanwhile.
+    QTRY_VERIFY_WITH_TIMEOUT(tracker->status().message.find("no answer") != std::string::npos, 5000);
     const TrackerStatus st = tracker->status();
     QCOMPARE(st.state, TrackerState::Connecting);
     QVERIFY2(st.message.find("no answer") != std::string::npos &&
@@ -228,7 +231,7 @@ class TestPupilTracker : public QObject {
     // Destroyed while waiting for a reply, without stop(): no hang either.
     auto other = makeTracker(port, "&timeout_ms=5000");
     other->start([mono0] { return monotonicSeconds() - mono0; });
-    QTest::qWait(100);
+    QTest::qWait(100);  // not a wait for a result: lets its first request go out before the reset
     timer.restart();
     other.reset();
     QVERIFY(timer.elapsed() < 500);

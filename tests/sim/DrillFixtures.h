@@ -6,7 +6,7 @@
 #include <memory>
 
 #include "core/Dataset.h"
-#include "sim/DrillInput.h"
+#include "sim/streams/DrillInput.h"
 
 namespace fivrs::test {
 

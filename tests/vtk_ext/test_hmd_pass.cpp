@@ -19,9 +19,9 @@
 
 #include "HmdTestScene.h"
 #include "ImageCompare.h"
-#include "RenderTestScene.h"
+#include "support/RenderTestScene.h"
 #include "vtk_ext/HmdDistortionPass.h"
-#include "vtk_ext/LensDistortion.h"
+#include "render/LensDistortion.h"
 #include "vtk_ext/OffscreenRenderer.h"
 #include "vtk_ext/StereoRig.h"
 

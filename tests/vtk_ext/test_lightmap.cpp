@@ -9,8 +9,8 @@
 #include <vtkCamera.h>
 #include <vtkRenderer.h>
 
-#include "RenderTestScene.h"
-#include "vtk_ext/Lightmap.h"
+#include "support/RenderTestScene.h"
+#include "render/Lightmap.h"
 #include "vtk_ext/OffscreenRenderer.h"
 
 using namespace fivrs;

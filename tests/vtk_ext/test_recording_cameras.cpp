@@ -9,7 +9,7 @@
 
 #include "vtk_ext/OffscreenRenderer.h"
 #include "vtk_ext/RecordingCameras.h"
-#include "RenderTestScene.h"
+#include "support/RenderTestScene.h"
 #include <cstring>
 #include <set>
 

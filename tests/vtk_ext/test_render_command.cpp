@@ -10,7 +10,7 @@
 #include <sstream>
 
 #include "ImageCompare.h"
-#include "RenderCommand.h"
+#include "app/cli/RenderCommand.h"
 
 namespace {
 

@@ -13,7 +13,7 @@
 #include <vtkRenderer.h>
 
 #include "ImageCompare.h"
-#include "RenderTestScene.h"
+#include "support/RenderTestScene.h"
 #include "vtk_ext/DrillActor.h"
 #include "vtk_ext/OffscreenRenderer.h"
 #include "vtk_ext/ShadowMapPass.h"

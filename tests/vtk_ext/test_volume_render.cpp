@@ -12,8 +12,8 @@
 #include <vtkRenderer.h>
 
 #include "ImageCompare.h"
-#include "RenderTestScene.h"
-#include "vtk_ext/CtPresets.h"
+#include "support/RenderTestScene.h"
+#include "render/CtPresets.h"
 #include "vtk_ext/OffscreenRenderer.h"
 
 using namespace fivrs;

@@ -4,7 +4,7 @@
 #include <QtTest>
 
 #include "ImageCompare.h"
-#include "core/Document.h"
+#include "model/Document.h"
 #include "support/GuiTestMain.h"
 #include "support/SyntheticDataset.h"
 #include "widgets/SliceView.h"

@@ -13,7 +13,7 @@
 #include "ImageCompare.h"
 #include "io/DataSource.h"
 #include "support/GuiTestMain.h"
-#include "vtk_ext/HeadsetProfile.h"
+#include "render/HeadsetProfile.h"
 #include "vtk_ext/HmdDistortionPass.h"
 #include "widgets/View3DWidget.h"
 #include "widgets/VtkBridgeWidget.h"

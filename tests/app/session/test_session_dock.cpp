@@ -13,7 +13,7 @@
 
 #include "app/SessionDock.h"
 #include "app/SessionSupervisor.h"
-#include "core/Document.h"
+#include "model/Document.h"
 #include "io/DataSource.h"
 #include "support/GuiTestMain.h"
 #include "support/SyntheticDataset.h"

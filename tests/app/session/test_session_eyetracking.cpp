@@ -2,6 +2,7 @@
 // the real network protocol) streams gaze; the recording holds it on the session clock, the
 // tracker's loss and return are noted, and the session runs on while the tracker is gone.
 #include <QDir>
+#include <QElapsedTimer>
 #include <QProcess>
 #include <QSignalSpy>
 #include <QTemporaryDir>
@@ -56,13 +57,20 @@ class TestSessionEyeTracking : public QObject {
       log += session.readAll();
     }
     QVERIFY2(log.contains("Eye tracker connected"), log.constData());
-    QTest::qWait(2000);
-    // The tracker goes away for four seconds (the client declares it lost after about two) and
-    // comes back on the same port.
+    QTest::qWait(2000);  // the scenario, not a wait for a result: two seconds of gaze before the loss
+    // The tracker goes away (the client declares it lost after about two seconds), stays away
+    // four seconds in all, and comes back on the same port.
     standIn.kill();
     standIn.waitForFinished(3000);
-    QTest::qWait(4000);
+    QElapsedTimer away;
+    away.start();
+    while (!log.contains("Eye tracker lost") && session.state() == QProcess::Running && away.elapsed() < 30000) {
+      session.waitForReadyRead(200);
+      log += session.readAll();
+    }
+    QVERIFY2(log.contains("Eye tracker lost"), log.constData());
     QCOMPARE(session.state(), QProcess::Running);  // the session runs on without it
+    if (away.elapsed() < 4000) QTest::qWait(int(4000 - away.elapsed()));
     QProcess again;
     QVERIFY(startStandIn(again, port));
     const bool ended = session.waitForFinished(30000);

@@ -1,11 +1,13 @@
 // FIVRS/AMBF ADF volumes: the real ear3_171 stack loads with the right geometry and segments;
-// export round-trips; damaged inputs get clear errors.
+// export round-trips; damaged inputs get clear errors; every PNG colour type decodes to the exact
+// RGBA values Qt's own codec shows.
 #include <QImage>
 #include <QTemporaryDir>
 #include <QtTest>
 #include <fstream>
 
 #include "io/adf/AdfStorage.h"
+#include "io/adf/PngRgba.h"
 #include "support/SyntheticDataset.h"
 
 using namespace fivrs;
@@ -121,6 +123,89 @@ class TestAdf : public QObject {
     writeText(dir.filePath("s0.png"), "garbage");
     r = readAdf(y);
     QVERIFY2(!r.ok() && r.error.find("s0.png") != std::string::npos, r.error.c_str());
+  }
+  // libpng decodes every colour type to the values Qt's PNG codec shows (exactly: a colour is a
+  // segment). 16-bit samples are multiples of 257, as an 8-bit label stack saved at 16 bits is.
+  void everyPngColourTypeDecodesExactly() {
+    QTemporaryDir dir;
+    const int w = 7, h = 5;
+    QImage argb(w, h, QImage::Format_ARGB32);
+    for (int j = 0; j < h; ++j)
+      for (int i = 0; i < w; ++i) argb.setPixel(i, j, qRgba(37 * i, 51 * j, (i * j * 29) % 256, (i + j) % 3 == 0 ? 0 : 40 * j + 50));
+    QImage palette(w, h, QImage::Format_Indexed8);
+    palette.setColorCount(3);
+    palette.setColor(0, qRgba(0, 0, 0, 0));
+    palette.setColor(1, qRgb(233, 214, 107));
+    palette.setColor(2, qRgba(120, 5, 200, 128));
+    QImage grey16(w, h, QImage::Format_Grayscale16);
+    QImage mono(w, h, QImage::Format_Mono);
+    mono.setColorCount(2);
+    mono.setColor(0, qRgb(255, 255, 255));
+    mono.setColor(1, qRgb(0, 0, 0));
+    for (int j = 0; j < h; ++j)
+      for (int i = 0; i < w; ++i) {
+        palette.setPixel(i, j, uint((i + j) % 3));
+        reinterpret_cast<quint16*>(grey16.scanLine(j))[i] = quint16(257 * ((i * 40 + j * 7) % 256));
+        mono.setPixel(i, j, uint((i ^ j) & 1));
+      }
+    const QList<QPair<QString, QImage>> images{
+        {"argb", argb},
+        {"rgb", argb.convertToFormat(QImage::Format_RGB32)},
+        {"grey", argb.convertToFormat(QImage::Format_Grayscale8)},
+        {"grey16", grey16},
+        {"rgba64", argb.convertToFormat(QImage::Format_RGBA64)},
+        {"palette", palette},
+        {"mono", mono}};
+    for (const auto& [name, image] : images) {
+      const QString file = dir.filePath(name + ".png");
+      QVERIFY(image.save(file, "PNG"));
+      const QImage shown = QImage(file).convertToFormat(QImage::Format_ARGB32);
+      QVERIFY(!shown.isNull());
+      RgbaImage decoded;
+      std::string error;
+      QVERIFY2(readPngRgba(file.toStdString(), &decoded, &error), error.c_str());
+      QCOMPARE(decoded.width, w);
+      QCOMPARE(decoded.height, h);
+      int width = 0, height = 0;
+      QVERIFY(readPngSize(file.toStdString(), &width, &height, &error));
+      QCOMPARE(width, w);
+      QCOMPARE(height, h);
+      for (int j = 0; j < h; ++j)
+        for (int i = 0; i < w; ++i) {
+          const QRgb q = shown.pixel(i, j);
+          const uint8_t* p = decoded.row(j) + 4 * i;
+          if (p[0] != qRed(q) || p[1] != qGreen(q) || p[2] != qBlue(q) || p[3] != qAlpha(q))
+            QFAIL(qPrintable(QString("%1 (%2, %3): libpng %4 %5 %6 %7, Qt %8 %9 %10 %11").arg(name).arg(i).arg(j)
+                                 .arg(p[0]).arg(p[1]).arg(p[2]).arg(p[3]).arg(qRed(q)).arg(qGreen(q)).arg(qBlue(q)).arg(qAlpha(q))));
+        }
+    }
+    // Written RGBA comes back as it was, through both codecs.
+    RgbaImage written;
+    written.width = w;
+    written.height = h;
+    for (int j = 0; j < h; ++j)
+      for (int i = 0; i < w; ++i) {
+        const QRgb c = argb.pixel(i, j);
+        const uint8_t rgba[4] = {uint8_t(qRed(c)), uint8_t(qGreen(c)), uint8_t(qBlue(c)), uint8_t(qAlpha(c))};
+        written.pixels.insert(written.pixels.end(), rgba, rgba + 4);
+      }
+    const std::string out = dir.filePath("written.png").toStdString();
+    std::string error;
+    QVERIFY2(writePngRgba(out, written, &error), error.c_str());
+    RgbaImage back;
+    QVERIFY(readPngRgba(out, &back, &error));
+    QVERIFY(back.pixels == written.pixels);
+    QCOMPARE(QImage(QString::fromStdString(out)).convertToFormat(QImage::Format_ARGB32), argb);
+    // A truncated file and a folder that does not exist say which file.
+    {
+      std::ifstream in(out, std::ios::binary);
+      std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      std::ofstream(dir.filePath("cut.png").toStdString(), std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+    }
+    QVERIFY(!readPngRgba(dir.filePath("cut.png").toStdString(), &back, &error));
+    QVERIFY2(error.find("cut.png") != std::string::npos && error.find("decode") != std::string::npos, error.c_str());
+    QVERIFY(!writePngRgba(dir.filePath("no/such/folder.png").toStdString(), written, &error));
+    QVERIFY2(error.find("folder.png") != std::string::npos, error.c_str());
   }
 };
 

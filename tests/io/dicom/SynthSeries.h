@@ -10,7 +10,7 @@
 
 #include "DicomTestWriter.h"
 #include "core/Dataset.h"
-#include "io/DataSource.h"
+#include "io/common/LoadResult.h"
 
 namespace fivrs::test {
 

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "core/Dataset.h"
-#include "io/DataSource.h"
+#include "io/common/LoadResult.h"
 
 class TestDicom : public QObject {
   Q_OBJECT

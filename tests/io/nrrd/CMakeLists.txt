@@ -11,7 +11,9 @@ fivrs_add_test(test_nrrd
 if(CMAKE_CXX_COMPILER_ID MATCHES Clang)
   find_package(BZip2 REQUIRED)
   file(GLOB fivrs_nrrd_sources CONFIGURE_DEPENDS ${FIVRS_SOURCE_DIR}/io/nrrd/*.cpp)
-  add_executable(fuzz_nrrd_header fuzz_nrrd_header.cpp ${fivrs_nrrd_sources} ${FIVRS_SOURCE_DIR}/io/MemoryGuard.cpp)
+  add_executable(fuzz_nrrd_header fuzz_nrrd_header.cpp ${fivrs_nrrd_sources} ${FIVRS_SOURCE_DIR}/io/common/MemoryGuard.cpp)
+  target_include_directories(fuzz_nrrd_header PRIVATE
+    ${CMAKE_BINARY_DIR}/include/fivrs_io_nrrd ${CMAKE_BINARY_DIR}/include/fivrs_io_common)
   target_compile_options(fuzz_nrrd_header PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_options(fuzz_nrrd_header PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_libraries(fuzz_nrrd_header PRIVATE fivrs_core ZLIB::ZLIB BZip2::BZip2)

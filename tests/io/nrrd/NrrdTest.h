@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "core/Dataset.h"
-#include "io/DataSource.h"
+#include "io/common/LoadResult.h"
 
 class TestNrrd : public QObject {
   Q_OBJECT

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "io/recording/RecordingMetadata.h"
-#include "sim/SimulationChannel.h"
+#include "sim/streams/SimulationChannel.h"
 
 namespace fivrs::rectest {
 

@@ -19,7 +19,7 @@
 #include "SyntheticSession.h"
 #include "io/recording/Hdf5Util.h"
 #include "io/recording/RecordingFileReader.h"
-#include "io/recording/RecordingMetrics.h"
+#include "io/replay/RecordingMetrics.h"
 #include "io/recording/RecordingSchema.h"
 #include "io/recording/SessionReader.h"
 #include "io/recording/SessionRecorder.h"

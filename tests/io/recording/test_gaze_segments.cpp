@@ -27,10 +27,10 @@
 
 #include "SyntheticSession.h"
 #include "core/CameraFrame.h"
-#include "io/recording/GazeSegmentation.h"
+#include "io/replay/GazeSegmentation.h"
 #include "io/recording/Hdf5Util.h"
 #include "io/recording/RecordingFileReader.h"
-#include "io/recording/RecordingMetrics.h"
+#include "io/replay/RecordingMetrics.h"
 #include "io/recording/RecordingSchema.h"
 #include "io/recording/SessionReader.h"
 #include "io/recording/SessionRecorder.h"
@@ -188,6 +188,19 @@ hsize_t visionRows(const std::string& path, const char* name, std::vector<double
   return dims[0];
 }
 
+// True once the recording in `folder` has a second file with committed camera frames (read as
+// another process would, while it is written).
+bool secondFileHasFrames(const QString& folder) {
+  try {
+    const recording::Recording rec = recording::readRecording(folder.toStdString());
+    return rec.files.size() >= 2 && visionRows(rec.files[1], "time") > 0;
+  } catch (const std::exception&) {
+    return false;  // its second file is being created: not readable yet
+  } catch (const H5::Exception&) {
+    return false;
+  }
+}
+
 QJsonObject gazeJson(const recording::Recording& rec) {
   const sim::SessionMetrics m = sim::computeSessionMetrics(recording::metricsInput(rec));
   return QJsonDocument::fromJson(QByteArray::fromStdString(m.toJson())).object()["gaze"].toObject();
@@ -324,9 +337,9 @@ class TestGazeSegments : public QObject {
     QVERIFY(child.waitForStarted(10000));
     QVERIFY(child.waitForReadyRead(20000));
     QCOMPARE(child.readLine().trimmed(), QByteArray("started"));
-    // Late in the second file: the first is closed, the second is being written and has been
-    // flushed (every 0.5 s) at least once since it began.
-    std::this_thread::sleep_for(std::chrono::milliseconds(1850));
+    // Late in the second file: the first is closed, the second is being written and holds
+    // committed camera frames.
+    QTRY_VERIFY_WITH_TIMEOUT(secondFileHasFrames(folder), 20000);
     ::kill(static_cast<pid_t>(child.processId()), SIGKILL);
     QVERIFY(child.waitForFinished(10000));
     const recording::Recording rec = recording::readRecording(folder.toStdString());

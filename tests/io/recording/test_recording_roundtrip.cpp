@@ -175,12 +175,12 @@ void TestRecording::liveFileIsReadable() {
   const QString folder = dir.path() + "/live";
   QProcess child;
   startRecordingChild(child, folder, 3.0, 30.0);
-  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
-  const Recording live = recording::readRecording(folder.toStdString());
+  // Read while it writes, once more than 0.8 s of it has been committed (every 0.2 s).
+  Recording live;
+  QTRY_VERIFY_WITH_TIMEOUT((live = recording::readRecording(folder.toStdString())).endTime() > 0.8, 20000);
   QVERIFY(child.waitForFinished(20000));
   QCOMPARE(child.exitCode(), 0);
   QVERIFY(!live.warnings.empty());  // "was not closed": it was still being written
-  QVERIFY2(live.endTime() > 0.8, qPrintable(QString::number(live.endTime())));
   const Recording done = recording::readRecording(folder.toStdString());
   QVERIFY(done.warnings.empty());
   QCOMPARE(done.drillPoses.size(), std::size_t(3000));

@@ -2,9 +2,9 @@
 #include <QSignalSpy>
 #include <QtTest>
 
-#include "core/DatasetTableModel.h"
-#include "core/Document.h"
-#include "core/SegmentTableModel.h"
+#include "model/DatasetTableModel.h"
+#include "model/Document.h"
+#include "model/SegmentTableModel.h"
 #include "support/SyntheticDataset.h"
 
 using namespace fivrs;
@@ -119,14 +119,55 @@ class TestDocument : public QObject {
   void propertyObserversSeeChanges() {
     Property<int> p{1};
     int seen = 0, calls = 0;
-    const int h = p.observe([&](const int& v) { seen = v; ++calls; });
+    Subscription s = p.observe([&](const int& v) { seen = v; ++calls; });
+    QVERIFY(s.active());
     p.set(1);
     QCOMPARE(calls, 0);
     p.set(3);
     QCOMPARE(seen, 3);
-    p.unobserve(h);
+    s.reset();
+    QVERIFY(!s.active());
     p.set(4);
     QCOMPARE(calls, 1);
+    QCOMPARE(p.observerCount(), std::size_t(0));
+  }
+
+  // A subscription ends its observer when it goes (moved, reassigned or destroyed); one that
+  // outlives its property is harmless; an observer removed by another during set() is not called.
+  void subscriptionsUnsubscribeOnDestruction() {
+    Property<int> p{0};
+    int a = 0, b = 0;
+    {
+      Subscription first = p.observe([&](const int&) { ++a; });
+      Subscription moved = std::move(first);
+      QVERIFY(!first.active());
+      QVERIFY(moved.active());
+      p.set(1);
+      QCOMPARE(a, 1);
+    }
+    p.set(2);
+    QCOMPARE(a, 1);
+    QCOMPARE(p.observerCount(), std::size_t(0));
+
+    Subscription second;
+    Subscription killer = p.observe([&](const int&) { second.reset(); });
+    second = p.observe([&](const int&) { ++b; });
+    p.set(3);
+    QCOMPARE(b, 0);  // removed by the first observer before its turn
+    second = p.observe([&](const int&) { ++b; });
+    second = p.observe([&](const int&) { b += 10; });  // reassigning drops the old observer
+    killer.reset();
+    p.set(4);
+    QCOMPARE(b, 10);
+
+    Subscription outlives;
+    {
+      Property<double> gone{1.0};
+      outlives = gone.observe([](const double&) {});
+      QVERIFY(outlives.active());
+    }
+    QVERIFY(!outlives.active());
+    outlives.reset();  // nothing to remove, nothing touched
   }
 
   void criticalDefaults() {

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <functional>
 
-#include "sim/SessionMetrics.h"
+#include "sim/metrics/SessionMetrics.h"
 
 using namespace fivrs::sim;
 using fivrs::Vec3;

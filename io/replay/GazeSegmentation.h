@@ -21,8 +21,8 @@
 #include <unordered_map>
 #include <vector>
 
-#include "RecordingMetadata.h"
-#include "sim/GazeAnalysis.h"
+#include "io/recording/RecordingMetadata.h"
+#include "sim/metrics/GazeAnalysis.h"
 
 namespace fivrs::recording {
 

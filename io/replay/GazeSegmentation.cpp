@@ -6,17 +6,17 @@
 #include <map>
 #include <stdexcept>
 
-#include "Hdf5Util.h"
-#include "RecordingFileReader.h"
-#include "RecordingSchema.h"
+#include "io/recording/Hdf5Util.h"
+#include "io/recording/RecordingFileReader.h"
+#include "io/recording/RecordingSchema.h"
 #include "core/CameraFrame.h"
 
 namespace fivrs::recording {
 
 namespace {
 
-const std::string kSegmPath = std::string(kVisionGroup) + "/segm";
-const std::string kTimePath = std::string(kVisionGroup) + "/time";
+const std::string kSegmPath = std::string(kVisionGroup) + "/" + column::kSegmentationImage;
+const std::string kTimePath = std::string(kVisionGroup) + "/" + column::kVisionTime;
 
 std::string colourText(uint32_t key) {
   return "(" + std::to_string(key >> 16) + ", " + std::to_string((key >> 8) & 255) + ", " + std::to_string(key & 255) + ")";

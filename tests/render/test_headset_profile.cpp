@@ -5,8 +5,8 @@
 #include <cmath>
 #include <fstream>
 
-#include "vtk_ext/HeadsetProfile.h"
-#include "vtk_ext/LensDistortion.h"
+#include "render/HeadsetProfile.h"
+#include "render/LensDistortion.h"
 
 using namespace fivrs;
 

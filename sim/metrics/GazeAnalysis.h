@@ -31,7 +31,7 @@
 #include <unordered_map>
 #include <vector>
 
-#include "GazeSample.h"
+#include "sim/streams/GazeSample.h"
 
 namespace fivrs::sim {
 

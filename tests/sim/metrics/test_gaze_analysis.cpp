@@ -9,8 +9,8 @@
 #include <QtTest>
 #include <cmath>
 
-#include "sim/GazeAnalysis.h"
-#include "sim/SessionMetrics.h"
+#include "sim/metrics/GazeAnalysis.h"
+#include "sim/metrics/SessionMetrics.h"
 
 using namespace fivrs::sim;
 

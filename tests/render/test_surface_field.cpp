@@ -6,11 +6,11 @@
 #include <cmath>
 #include <random>
 
-#include "RenderTestScene.h"
+#include "support/RenderTestScene.h"
 #include "support/SyntheticDataset.h"
-#include "vtk_ext/CtPresets.h"
-#include "vtk_ext/RenderSettings.h"
-#include "vtk_ext/SurfaceFieldBuilder.h"
+#include "render/CtPresets.h"
+#include "render/RenderSettings.h"
+#include "render/SurfaceFieldBuilder.h"
 
 using namespace fivrs;
 using Builder = SurfaceFieldBuilder;

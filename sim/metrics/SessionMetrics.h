@@ -29,9 +29,9 @@
 #include <utility>
 #include <vector>
 
-#include "Burr.h"
+#include "sim/streams/Burr.h"
 #include "GazeAnalysis.h"
-#include "Pose.h"
+#include "sim/streams/Pose.h"
 
 namespace fivrs::sim {
 

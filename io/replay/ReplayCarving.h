@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "Recording.h"
+#include "io/recording/Recording.h"
 #include "core/Dataset.h"
 
 namespace fivrs::recording {

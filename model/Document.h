@@ -6,9 +6,9 @@
 #include <memory>
 #include <vector>
 
-#include "Dataset.h"
-#include "Property.h"
-#include "SliceDisplaySettings.h"
+#include "core/Dataset.h"
+#include "core/Property.h"
+#include "core/SliceDisplaySettings.h"
 
 namespace fivrs {
 

@@ -1,8 +1,8 @@
 #pragma once
 // A recording as the skill metrics see it (sim/SessionMetrics.h): `fivrs-cli metrics` and the
 // Metrics dock both build their input here, so both report the same numbers.
-#include "Recording.h"
-#include "sim/SessionMetrics.h"
+#include "io/recording/Recording.h"
+#include "sim/metrics/SessionMetrics.h"
 
 namespace fivrs::recording {
 

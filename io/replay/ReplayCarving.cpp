@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "SessionReader.h"
+#include "io/recording/SessionReader.h"
 #include "io/DataSource.h"
 #include "io/Sha256.h"
 

@@ -1,0 +1,2 @@
+fivrs_add_test(test_session_metrics SOURCES test_session_metrics.cpp LIBS fivrs_sim_metrics)
+fivrs_add_test(test_gaze_analysis SOURCES test_gaze_analysis.cpp LIBS fivrs_sim_metrics)
