@@ -1,8 +1,7 @@
 # The fronts: thin mains on the shared libraries.
+add_subdirectory(drilling)
 add_subdirectory(cli)
 
-# The drill sound plays through Qt Multimedia (PulseAudio on Linux); no device is fine at run time.
-find_package(Qt6 6.4 REQUIRED COMPONENTS Multimedia)
 # The Metrics dock's plots.
 find_package(Qt6 6.4 REQUIRED COMPONENTS Charts)
 
@@ -13,16 +12,14 @@ add_library(fivrs_app STATIC
   BackgroundLoader.cpp BackgroundLoader.h
   RunResponsively.cpp RunResponsively.h
   DicomBrowserDock.cpp DicomBrowserDock.h
-  DrillSoundPlayer.cpp DrillSoundPlayer.h
-  DrillSession.cpp DrillSession.h
   DrillDock.cpp DrillDock.h
-  MainWindowDrilling.cpp CameraFrame.cpp CameraFrame.h
+  MainWindowDrilling.cpp
   MetricsDock.cpp MetricsDock.h MetricsCharts.cpp MetricsCharts.h
   ReplayCarver.cpp ReplayCarver.h ReplayModel.cpp ReplayModel.h ForcePlot.cpp ForcePlot.h
   RecordingsDock.cpp RecordingsDock.h RecordingsDockOpen.cpp
   SessionSupervisor.cpp SessionSupervisor.h SessionDock.cpp SessionDock.h)
 fivrs_module_headers(fivrs_app app)
-target_link_libraries(fivrs_app PUBLIC fivrs_io fivrs_model fivrs_widgets fivrs_sim fivrs_sim_metrics fivrs_devices fivrs_io_replay Qt6::Multimedia)
+target_link_libraries(fivrs_app PUBLIC fivrs_drilling fivrs_io fivrs_model fivrs_widgets fivrs_sim fivrs_sim_metrics fivrs_devices fivrs_io_replay)
 target_link_libraries(fivrs_app PUBLIC Qt6::Charts)
 target_compile_definitions(fivrs_app PRIVATE
   FIVRS_VERSION="${PROJECT_VERSION}"
@@ -47,7 +44,8 @@ add_library(fivrs_session STATIC
   session/ImmersiveSession.cpp session/ImmersiveSession.h
   session/CalibrationSequence.cpp session/CalibrationSequence.h
   session/EyeTrackingSession.cpp session/EyeTrackingSession.h)
-target_link_libraries(fivrs_session PUBLIC fivrs_app fivrs_eyetracking)
+# The session process links the drilling session, the views and the protocol: no main window, no docks.
+target_link_libraries(fivrs_session PUBLIC fivrs_drilling fivrs_session_control fivrs_io fivrs_eyetracking)
 add_executable(fivrs-session session/main.cpp)
 target_link_libraries(fivrs-session PRIVATE fivrs_session)
 # Loaded at run time from build/plugins (--eye-tracker pupil://...): built with the session.

@@ -18,8 +18,8 @@
 #include <QVBoxLayout>
 #include <cmath>
 
-#include "DrillSession.h"
-#include "DrillSoundPlayer.h"
+#include "app/drilling/DrillSession.h"
+#include "app/drilling/DrillSoundPlayer.h"
 #include "devices/InputMixer.h"
 
 namespace fivrs {

@@ -283,8 +283,7 @@ bool MainWindow::openSegmentationForActive(const QString& path, QString* error) 
     return false;
   }
   const bool resampled = updated.warnings.size() > warningsBefore;
-  reference->warnings = updated.warnings;
-  document_->setSegmentation(document_->activeIndex(), updated.segmentation);
+  document_->setSegmentation(document_->activeIndex(), updated.segmentation, updated.warnings);
   statusBar()->showMessage(resampled
                                ? tr("Segmentation %1 resampled onto %2 (grids differ)").arg(path, QString::fromStdString(reference->name))
                                : tr("Segmentation %1 shown on %2").arg(path, QString::fromStdString(reference->name)),

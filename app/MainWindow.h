@@ -20,15 +20,14 @@ class SegmentsPanel;
 class DataPanel;
 class BackgroundLoader;
 class DicomBrowserDock;
+class DrillDevices;
 class DrillSession;
 class DrillSoundPlayer;
 class MetricsDock;
 class RecordingsDock;
 struct LoadResult;
 namespace devices {
-class DeviceMonitor;
 class DevicesModel;
-class KeyboardMouseDevice;
 }
 
 class MainWindow : public QMainWindow {
@@ -107,9 +106,8 @@ class MainWindow : public QMainWindow {
   DrillSoundPlayer* sound_ = nullptr;
   MetricsDock* metrics_ = nullptr;
   RecordingsDock* recordings_ = nullptr;
-  devices::KeyboardMouseDevice* keyboard_ = nullptr;
+  DrillDevices* drillDevices_ = nullptr;
   devices::DevicesModel* devicesModel_ = nullptr;
-  devices::DeviceMonitor* deviceMonitor_ = nullptr;
   BackgroundLoader* loader_ = nullptr;
   QElapsedTimer loadTimer_;
   QMenu* recentMenu_ = nullptr;

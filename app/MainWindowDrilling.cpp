@@ -10,11 +10,12 @@
 #include <vtkCamera.h>
 #include <vtkRenderer.h>
 
-#include "CameraFrame.h"
+#include "app/drilling/CameraFrame.h"
+#include "app/drilling/DrillDevices.h"
 #include "DrillDock.h"
 #include "model/Document.h"
-#include "DrillSession.h"
-#include "DrillSoundPlayer.h"
+#include "app/drilling/DrillSession.h"
+#include "app/drilling/DrillSoundPlayer.h"
 #include "MetricsDock.h"
 #include "RecordingsDock.h"
 #include "ReplayModel.h"
@@ -42,25 +43,17 @@ MainWindow::DrillingPanels MainWindow::buildDrilling() {
   sound_ = new DrillSoundPlayer({}, this);
   drillSession_ = new DrillSession(document_.get(), this);
   drillSession_->setSound(sound_);
-  keyboard_ = new devices::KeyboardMouseDevice(this);
-  // Keys drive the drill only while the 3D view has focus: typing elsewhere never moves it.
-  view3D_->bridge()->installEventFilter(keyboard_);
-  drillSession_->mixer()->addDevice(keyboard_);
-  // Foot pedals, SpaceMice and haptic devices as they are plugged in (libusb hot-plug, or a
-  // periodic scan where that is not available).
+  // Keys drive the drill only while the 3D view has focus; plugged-in devices join as they come.
+  drillDevices_ = new DrillDevices(drillSession_, view3D_->bridge(), this);
   devicesModel_ = new devices::DevicesModel(this);
-  devicesModel_->addDevice(keyboard_);
-  deviceMonitor_ = new devices::DeviceMonitor({}, this);
+  devicesModel_->addDevice(drillDevices_->keyboard());
   auto* devicesPanel = new DevicesPanel(devicesModel_, drillSession_->mixer(), this);
-  connect(deviceMonitor_, &devices::DeviceMonitor::deviceAdded, this, [this](devices::InputDevice* d) {
-    drillSession_->mixer()->addDevice(d);
+  connect(drillDevices_, &DrillDevices::deviceConnected, this, [this](devices::InputDevice* d) {
     devicesModel_->addDevice(d);
-    if (auto* haptic = qobject_cast<devices::HapticDevice*>(d)) drillSession_->setHapticDevice(haptic);
     statusBar()->showMessage(tr("Device connected: %1").arg(d->displayName()), 5000);
   });
-  connect(deviceMonitor_, &devices::DeviceMonitor::backendChanged, devicesPanel, &DevicesPanel::setBackendText);
-  deviceMonitor_->start();
-  devicesPanel->setBackendText(deviceMonitor_->backendDescription());
+  connect(drillDevices_->monitor(), &devices::DeviceMonitor::backendChanged, devicesPanel, &DevicesPanel::setBackendText);
+  devicesPanel->setBackendText(drillDevices_->monitor()->backendDescription());
 
   auto* dock = new DrillDock(drillSession_, sound_, this);
   connect(dock, &DrillDock::saveRequested, this, &MainWindow::saveDrilledWithDialog);

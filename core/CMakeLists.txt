@@ -3,5 +3,6 @@
 add_library(fivrs_core STATIC
   ImageGeometry.cpp Volume.cpp Segment.cpp Segmentation.cpp
   SliceImager.cpp
-  SegmentationResampler.cpp SegmentationResampler.h)
+  SegmentationResampler.cpp SegmentationResampler.h
+  DrilledAnatomy.cpp DrilledAnatomy.h)
 fivrs_module_headers(fivrs_core core)

@@ -47,7 +47,7 @@ void InputMixer::addDevice(InputDevice* device) {
     Entry* entry = find(gone);
     if (!entry) return;
     if (entry->connected) onDeviceGone(*entry, tr("removed"));
-    entries_.removeIf([gone](const Entry& e) { return e.key == gone; });
+    entries_.removeIf([gone](const Entry& other) { return other.key == gone; });
     publish();
   });
   onConnectionChanged(entries_.last());

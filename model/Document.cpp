@@ -67,6 +67,24 @@ void Document::setSegmentation(int index, std::shared_ptr<Segmentation> segmenta
   emit segmentationReplaced(index);
 }
 
+void Document::setSegmentation(int index, std::shared_ptr<Segmentation> segmentation, std::vector<Warning> warnings) {
+  if (index < 0 || index >= datasetCount()) return;
+  datasets_[static_cast<std::size_t>(index)].dataset->warnings = std::move(warnings);
+  setSegmentation(index, std::move(segmentation));
+}
+
+void Document::setOccupancy(const std::shared_ptr<Dataset>& dataset, std::shared_ptr<Volume> occupancy) {
+  if (!dataset) return;
+  dataset->occupancy = std::move(occupancy);
+  if (dataset == activeDataset()) notifyVoxelsChanged(dataset->geometry().wholeBox());
+}
+
+void Document::editOccupancy(const std::shared_ptr<Dataset>& dataset, const std::function<VoxelBox(Volume&)>& edit) {
+  if (!dataset || !dataset->occupancy) return;
+  const VoxelBox box = edit(*dataset->occupancy);
+  if (dataset == activeDataset()) notifyVoxelsChanged(box);
+}
+
 void Document::setActiveIndex(int index) {
   if (index < -1 || index >= datasetCount() || index == active_) return;
   active_ = index;

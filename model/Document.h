@@ -3,6 +3,7 @@
 // display settings. Views and panels observe it; none of it knows about widgets, so it is
 // tested without a window.
 #include <QObject>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -26,8 +27,17 @@ class Document : public QObject {
   // Adds and activates a data set; returns its index. Counts its segment voxels once.
   int addDataset(std::shared_ptr<Dataset> dataset);
   void closeDataset(int index);
-  // Gives data set `index` another segmentation (one on its grid: see SegmentationResampler).
+  // Gives data set `index` another segmentation (one on its grid: see SegmentationResampler),
+  // and, when given, the warnings that come with it (a resampled segmentation says so).
   void setSegmentation(int index, std::shared_ptr<Segmentation> segmentation);
+  void setSegmentation(int index, std::shared_ptr<Segmentation> segmentation, std::vector<Warning> warnings);
+
+  // Drilling and replay carve through these: the occupancy the views draw (null: none). Each
+  // tells the views what changed when `dataset` is the active one; `dataset` must be one of this
+  // document's or about to be added.
+  void setOccupancy(const std::shared_ptr<Dataset>& dataset, std::shared_ptr<Volume> occupancy);
+  // Runs `edit` on the data set's occupancy; it returns the box it wrote.
+  void editOccupancy(const std::shared_ptr<Dataset>& dataset, const std::function<VoxelBox(Volume&)>& edit);
   void setActiveIndex(int index);
 
   // Voxels per segment of a data set (segments() order), counted when it was added.

@@ -24,8 +24,7 @@ DrillSimulation::DrillSimulation(const Dataset& anatomy, const DrillParameters& 
       contact_(grid_),
       shaft_(grid_, params),
       proximity_(grid_),
-      strokes_(grid_.voxelCount(), params.maxUndoStrokes, params.undoEntryCapacity),
-      segmentation_(anatomy.segmentation) {
+      strokes_(grid_.voxelCount(), params.maxUndoStrokes, params.undoEntryCapacity) {
   const std::size_t n = grid_.segments().size();
   removed_.assign(n, {});
   removedUnits_.assign(n, 0);
@@ -240,18 +239,6 @@ double DrillSimulation::removedVolumeMm3() const {
   int64_t units = 0;
   for (int64_t u : removedUnits_) units += u;
   return double(units) * grid_.voxelVolumeMm3() / 255.0;
-}
-
-Segmentation DrillSimulation::drilledSegmentation() const {
-  Segmentation out = *segmentation_;
-  const uint8_t* occ = grid_.occupancy();
-  const uint8_t* codes = grid_.segmentCodes();
-  for (int l = 0; l < out.layerCount(); ++l) {
-    uint8_t* labels = out.layer(l).data<uint8_t>();
-    for (std::size_t v = 0; v < grid_.voxelCount(); ++v)
-      if (codes[v] && occ[v] < MaterialGrid::kSolidThreshold) labels[v] = 0;
-  }
-  return out;
 }
 
 std::shared_ptr<Volume> DrillSimulation::occupancyVolume() const {

@@ -63,8 +63,9 @@ class DrillSimulation : private MaterialChangeSink {
   // hold-back room (SimulationPublisher.h); 0 in a healthy session.
   std::size_t holdBackGrowths() const { return publisher_.holdBackGrowths(); }
 
-  // The anatomy as drilled: the original segmentation with every removed voxel cleared.
-  Segmentation drilledSegmentation() const;
+  // What is removed now (MaterialGrid::removedMask of the current occupancy); the anatomy as
+  // drilled is drilledAnatomy(anatomy, removedMask()) (core/DrilledAnatomy.h).
+  std::vector<uint8_t> removedMask() const { return grid_.removedMask(grid_.occupancy()); }
   // The current occupancy as a uint8 volume on the anatomy grid (for the renderer / saving).
   std::shared_ptr<Volume> occupancyVolume() const;
 
@@ -82,7 +83,6 @@ class DrillSimulation : private MaterialChangeSink {
   CriticalProximity proximity_;
   StrokeHistory strokes_;
   SimulationPublisher publisher_;
-  std::shared_ptr<const Segmentation> segmentation_;
 
   DrillState state_;
   uint64_t tick_ = 0;

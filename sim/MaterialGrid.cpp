@@ -90,6 +90,12 @@ bool MaterialGrid::setOccupancy(std::size_t voxel, const Index3& ijk, uint8_t va
   return true;
 }
 
+std::vector<uint8_t> MaterialGrid::removedMask(const uint8_t* occupancy) const {
+  std::vector<uint8_t> removed(voxelCount(), 0);
+  for (std::size_t v = 0; v < removed.size(); ++v) removed[v] = codes_[v] && occupancy[v] < kSolidThreshold;
+  return removed;
+}
+
 bool MaterialGrid::brickBoxEmpty(const Index3& lo, const Index3& hi) const {
   Index3 blo, bhi;
   for (int a = 0; a < 3; ++a) {

@@ -51,6 +51,11 @@ class MaterialGrid {
   std::vector<SegmentMaterial>& segments() { return segments_; }
   std::size_t voxelCount() const { return occupancy_.size(); }
 
+  // The one rule for what drilling removed: 1 where a voxel belongs to a segment and `occupancy`
+  // (this grid's, or a displayed copy of it) holds less than half of it (kSolidThreshold), as
+  // FIVRS counted. Voxels removed before the session (a loaded drilled state) count too.
+  std::vector<uint8_t> removedMask(const uint8_t* occupancy) const;
+
   // The occupancy the anatomy started with (255 on material, or a loaded drilled state).
   const std::vector<uint8_t>& initialOccupancy() const { return initial_; }
 

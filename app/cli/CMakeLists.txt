@@ -7,7 +7,7 @@ add_library(fivrs_cli_commands STATIC
   ReplayCommand.cpp ReplayCommand.h
   MetricsCommand.cpp MetricsCommand.h)
 fivrs_module_headers(fivrs_cli_commands app/cli)
-target_link_libraries(fivrs_cli_commands PUBLIC fivrs_io fivrs_sim fivrs_sim_metrics fivrs_io_replay fivrs_vtk
+target_link_libraries(fivrs_cli_commands PUBLIC fivrs_engine fivrs_io fivrs_sim fivrs_sim_metrics fivrs_io_replay fivrs_vtk
   PRIVATE nlohmann_json::nlohmann_json)
 
 add_executable(fivrs-cli main.cpp)

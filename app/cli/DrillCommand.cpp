@@ -9,12 +9,9 @@
 #include "CliFail.h"
 #include "io/DataSource.h"
 #include "io/DatasetWriter.h"
-#include "io/recording/RecordingMetadata.h"
-#include "io/replay/ReplayCarving.h"
-#include "io/recording/SessionRecorder.h"
+#include "engine/DrillEngine.h"
 #include "sim/DrillSimulation.h"
 #include "sim/Scenario.h"
-#include "sim/ScenarioRunner.h"
 
 const char* const kDrillUsage =
     "  drill PATH --scenario SCENARIO.json --out DIR [--realtime] [--save-result FILE.seg.nrrd]\n"
@@ -71,54 +68,37 @@ int runDrill(const std::vector<std::string>& args) {
   const fivrs::sim::Scenario scenario = fivrs::sim::loadScenario(o.scenario);
   const fivrs::LoadResult loaded = fivrs::loadDataSource(o.path);
   if (!loaded.ok()) return fail(loaded.error.empty() ? "no volume could be loaded from '" + o.path + "'" : loaded.error);
-  const fivrs::Dataset& anatomy = *loaded.datasets.front();
 
   std::error_code ec;
   std::filesystem::create_directories(o.out, ec);
   if (ec) return fail("cannot create the recording folder '" + o.out + "': " + ec.message());
 
-  std::unique_ptr<fivrs::sim::DrillSimulation> sim;
-  try {
-    sim = std::make_unique<fivrs::sim::DrillSimulation>(anatomy);
-  } catch (const std::invalid_argument& e) {
-    return fail("'" + o.path + "': " + e.what());
-  }
+  std::string why;
+  auto engine = fivrs::engine::DrillEngine::create(loaded.datasets.front(), {}, &why);
+  if (!engine) return fail("'" + o.path + "': " + why);
   // The recorder drains its own channel on its own thread; the simulation never waits for disk
   // in real time, and waits for the recorder (not the other way round) when running ahead.
-  fivrs::sim::ChannelOptions channelOptions;
-  channelOptions.occupancy = false;
-  auto channel = std::make_shared<fivrs::sim::SimulationChannel>(channelOptions);
+  engine->setBurr(scenario.waypoints.front().burr);
   fivrs::recording::RecorderOptions recorderOptions;
   recorderOptions.folder = o.out;
   recorderOptions.batchSeconds = o.batchSeconds;
-  recorderOptions.initialBurr = scenario.waypoints.front().burr;
-  std::string recordingError;
-  recorderOptions.onError = [&recordingError](const std::string& e) { if (recordingError.empty()) recordingError = e; };
-  fivrs::recording::SessionRecorder recorder(
-      recorderOptions,
-      fivrs::recording::RecordingMetadata::fromDataset(anatomy, fivrs::recording::anatomySha256(anatomy), o.participant),
-      *channel);
-  if (!recorder.start()) std::cerr << "error: recording to '" << o.out << "' failed: " << recorder.lastError()
-                                   << "; the session runs on without it\n";
+  if (!engine->startRecording(recorderOptions, o.participant, &why))
+    std::cerr << "error: recording to '" << o.out << "' failed: " << why << "; the session runs on without it\n";
 
-  fivrs::sim::ScenarioRunOptions run;
-  run.pacing = o.realtime ? fivrs::sim::Pacing::RealTime : fivrs::sim::Pacing::AsFastAsPossible;
-  run.channels.push_back(channel);
-  const fivrs::sim::ScenarioRunSummary summary = fivrs::sim::runScenario(*sim, scenario, run);
-  recorder.stop();
-  const std::vector<std::string> files = recorder.files();
+  const fivrs::sim::ScenarioRunSummary summary =
+      engine->runScenario(scenario, o.realtime ? fivrs::sim::Pacing::RealTime : fivrs::sim::Pacing::AsFastAsPossible);
+  engine->stopRecording();
+  const std::vector<std::string> files = engine->recordedFiles();
 
   if (!o.saveResult.empty()) {
-    fivrs::Dataset drilled = anatomy;
-    drilled.segmentation = std::make_shared<fivrs::Segmentation>(sim->drilledSegmentation());
-    drilled.image = drilled.segmentation->layerPtr(0);
-    drilled.occupancy.reset();
-    if (!fivrs::writeDataset(drilled, o.saveResult, &error)) return fail(error);
+    const auto drilled = engine->drilledAnatomy();
+    drilled->occupancy.reset();
+    if (!fivrs::writeDataset(*drilled, o.saveResult, &error)) return fail(error);
   }
 
   nlohmann::ordered_json j;
   nlohmann::ordered_json removed = nlohmann::ordered_json::object();
-  const auto& segments = sim->material().segments();
+  const auto& segments = engine->simulation().material().segments();
   for (std::size_t s = 0; s < segments.size(); ++s) {
     const auto& r = summary.removedBySegment[s];
     if (r.voxels == 0 && r.volumeMm3 == 0) continue;
@@ -138,6 +118,7 @@ int runDrill(const std::vector<std::string>& args) {
     for (const auto& [name, r] : removed.items())
       std::cout << "  " << name << ": " << r["voxels"] << " voxels, " << r["volume_mm3"] << " mm^3\n";
   }
-  if (!recorder.ok()) return fail("the recording in '" + o.out + "' is incomplete: " + recorder.lastError());
+  if (const std::string e = engine->recordingError(); !e.empty())
+    return fail("the recording in '" + o.out + "' is incomplete: " + e);
   return 0;
 }

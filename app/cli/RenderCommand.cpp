@@ -156,7 +156,7 @@ int runRender(const std::vector<std::string>& args) {
     if (!rec.meta.anatomySha256.empty() && fivrs::recording::anatomySha256(*dataset) != rec.meta.anatomySha256)
       std::cerr << "warning: '" << o.path << "' is not the anatomy '" << rec.meta.anatomy
                 << "' the recording was made on (SHA-256 differs); carving it anyway\n";
-    dataset = fivrs::recording::drilledAnatomy(*dataset, fivrs::recording::removedMaskAt(rec, dataset->geometry()));
+    dataset = fivrs::drilledAnatomy(*dataset, fivrs::recording::removedMaskAt(rec, dataset->geometry()));
   }
   // A preset names a CT look: asking for one without a mode means "show the CT".
   if (o.presetGiven && !o.modeGiven) o.settings.mode = fivrs::RenderMode::Dvr;

@@ -42,7 +42,7 @@ int runReplay(const std::vector<std::string>& args) {
   const fivrs::recording::Recording recording = fivrs::recording::readRecording(rec);
   for (const std::string& w : recording.warnings) std::cerr << "warning: " << w << "\n";
   const auto source = fivrs::recording::loadRecordedAnatomy(recording, anatomy);
-  const auto drilled = fivrs::recording::drilledAnatomy(*source, fivrs::recording::removedMaskAt(recording, source->geometry(), until));
+  const auto drilled = fivrs::drilledAnatomy(*source, fivrs::recording::removedMaskAt(recording, source->geometry(), until));
   drilled->occupancy.reset();
   std::string error;
   if (!fivrs::writeDataset(*drilled, out, &error)) return fail(error);

@@ -10,7 +10,7 @@
 #include <vtkRenderer.h>
 #include <vtkSphereSource.h>
 
-#include "app/DrillSession.h"
+#include "app/drilling/DrillSession.h"
 #include "plugins/EyeTrackerLoader.h"
 #include "sim/streams/GazeQueue.h"
 

@@ -11,8 +11,9 @@
 #include <vtkCamera.h>
 #include <vtkRenderer.h>
 
-#include "app/CameraFrame.h"
-#include "app/DrillSession.h"
+#include "app/drilling/CameraFrame.h"
+#include "app/drilling/DrillDevices.h"
+#include "app/drilling/DrillSession.h"
 #include "ControlChannel.h"
 #include "EyeTrackingSession.h"
 #include "SessionHud.h"
@@ -130,17 +131,10 @@ bool ImmersiveSession::loadAnatomy(QString* error) {
 bool ImmersiveSession::startDrilling(QString* error) {
   if (!drill_) {
     drill_ = new DrillSession(document_.get(), this);
-    keyboard_ = new devices::KeyboardMouseDevice(this);
-    output_->view()->bridge()->installEventFilter(keyboard_);
-    drill_->mixer()->addDevice(keyboard_);
     drill_->mixer()->setBurrSizes(options_.burrSizesMm);
-    devices_ = new devices::DeviceMonitor({}, this);
-    connect(devices_, &devices::DeviceMonitor::deviceAdded, this, [this](devices::InputDevice* d) {
-      drill_->mixer()->addDevice(d);
-      if (auto* haptic = qobject_cast<devices::HapticDevice*>(d)) drill_->setHapticDevice(haptic);
-      log(tr("Device connected: %1").arg(d->displayName()));
-    });
-    devices_->start();
+    devices_ = new DrillDevices(drill_, output_->view()->bridge(), this);
+    connect(devices_, &DrillDevices::deviceConnected, this,
+            [this](devices::InputDevice* d) { log(tr("Device connected: %1").arg(d->displayName())); });
     connect(drill_, &DrillSession::stateUpdated, this, &ImmersiveSession::onState);
     connect(drill_, &DrillSession::eventLogged, this, &ImmersiveSession::log);
     connect(drill_, &DrillSession::recordingError, this, [this](const QString& m) { status_ = m; });

@@ -17,12 +17,9 @@ namespace fivrs { class RecordingCameras; }
 
 namespace fivrs {
 class Document;
+class DrillDevices;
 class DrillSession;
 class View3DWidget;
-namespace devices {
-class DeviceMonitor;
-class KeyboardMouseDevice;
-}
 }  // namespace fivrs
 
 namespace fivrs::session {
@@ -80,8 +77,7 @@ class ImmersiveSession : public QObject {
   std::unique_ptr<RecordingCameras> cameras_;
   QTimer cameraTimer_;
   DrillSession* drill_ = nullptr;
-  devices::KeyboardMouseDevice* keyboard_ = nullptr;
-  devices::DeviceMonitor* devices_ = nullptr;
+  DrillDevices* devices_ = nullptr;
   ControlChannel* control_ = nullptr;
   bool welcomed_ = false;
   QTimer frameTimer_, heartbeatTimer_, durationTimer_;

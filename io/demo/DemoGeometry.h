@@ -125,9 +125,9 @@ struct Op {
     hi = pmax(hi, p.hi);
     prims.push_back(p);
   }
-  void prim(Kind kind, P3 a, P3 b, P3 v, double r0, double r1, P3 lo, P3 hi) {
+  void prim(Kind kind, P3 a, P3 b, P3 v, double r0, double r1, P3 boxLo, P3 boxHi) {
     Prim p;
-    p.kind = kind, p.a = a, p.b = b, p.v = v, p.r0 = r0, p.r1 = r1, p.lo = lo, p.hi = hi;
+    p.kind = kind, p.a = a, p.b = b, p.v = v, p.r0 = r0, p.r1 = r1, p.lo = boxLo, p.hi = boxHi;
     add(p);
   }
   void sphere(P3 c, double r) { prim(Kind::Sphere, c, c, {}, r, r, c - splat(r), c + splat(r)); }

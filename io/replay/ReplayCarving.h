@@ -10,6 +10,7 @@
 
 #include "io/recording/Recording.h"
 #include "core/Dataset.h"
+#include "core/DrilledAnatomy.h"
 
 namespace fivrs::recording {
 
@@ -18,9 +19,7 @@ namespace fivrs::recording {
 std::vector<uint8_t> removedMaskAt(const Recording& recording, const ImageGeometry& geometry,
                                    double untilTime = std::numeric_limits<double>::infinity());
 
-// The anatomy with those voxels gone: its segmentation with them cleared in every layer, the
-// image following when the image is label layer 0 (seg.nrrd), and an occupancy for the views.
-std::shared_ptr<Dataset> drilledAnatomy(const Dataset& anatomy, const std::vector<uint8_t>& removed);
+// The anatomy with those voxels gone: core/DrilledAnatomy.h's drilledAnatomy(anatomy, mask).
 
 // The anatomy a recording was made on: `path` when given, else the candidates next to the
 // recording (anatomyCandidates), each accepted only if its SHA-256 matches the recording's.

@@ -9,7 +9,7 @@
 
 #include "../sim/DrillFixtures.h"
 #include "app/DrillDock.h"
-#include "app/DrillSession.h"
+#include "app/drilling/DrillSession.h"
 #include "app/MetricsDock.h"
 #include "app/MainWindow.h"
 #include "model/Document.h"

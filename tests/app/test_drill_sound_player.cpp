@@ -10,7 +10,7 @@
 #include <thread>
 #include <vector>
 
-#include "app/DrillSoundPlayer.h"
+#include "app/drilling/DrillSoundPlayer.h"
 
 using namespace fivrs;
 

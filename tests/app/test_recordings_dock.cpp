@@ -14,7 +14,7 @@
 
 #include "ReplayFixtures.h"
 #include "app/ForcePlot.h"
-#include "app/DrillSession.h"
+#include "app/drilling/DrillSession.h"
 #include "app/MainWindow.h"
 #include "app/RecordingsDock.h"
 #include "app/ReplayModel.h"
@@ -40,7 +40,7 @@ struct Workstation {
 };
 
 bool occupancyIsAt(const ReplayModel& m, const Dataset& anatomy, double t) {
-  const auto want = recording::drilledAnatomy(anatomy, recording::removedMaskAt(m.recording(), anatomy.geometry(), t));
+  const auto want = drilledAnatomy(anatomy, recording::removedMaskAt(m.recording(), anatomy.geometry(), t));
   return want->occupancy->bytes() == m.dataset()->occupancy->bytes();
 }
 

@@ -25,7 +25,7 @@ std::vector<uint8_t> occupancyOf(const ReplayModel& m) {
 }
 
 std::vector<uint8_t> expectedAt(const ReplayModel& m, const Dataset& anatomy, double t) {
-  const auto d = recording::drilledAnatomy(anatomy, recording::removedMaskAt(m.recording(), anatomy.geometry(), t));
+  const auto d = drilledAnatomy(anatomy, recording::removedMaskAt(m.recording(), anatomy.geometry(), t));
   const auto& b = d->occupancy->bytes();
   return {b.begin(), b.end()};
 }

@@ -170,6 +170,40 @@ class TestDocument : public QObject {
     outlives.reset();  // nothing to remove, nothing touched
   }
 
+  // Drilling and replay carve through the Document: the views hear of the box, and only when
+  // the carved data set is the one shown.
+  void occupancyEditsGoThroughTheDocument() {
+    Document doc;
+    auto shown = test::makeBoxesDataset();
+    auto other = test::makeBoxesDataset();
+    doc.addDataset(other);
+    doc.addDataset(shown);  // active
+    std::vector<VoxelBox> changed;
+    connect(&doc, &Document::voxelsChanged, this, [&](const VoxelBox& b) { changed.push_back(b); });
+    doc.setOccupancy(shown, std::make_shared<Volume>(shown->geometry(), ScalarType::UInt8));
+    QVERIFY(shown->occupancy);
+    QCOMPARE(changed.size(), std::size_t(1));
+    QCOMPARE(changed[0].hi, shown->geometry().wholeBox().hi);
+    VoxelBox box;
+    box.lo = {1, 2, 3};
+    box.hi = {4, 5, 6};
+    doc.editOccupancy(shown, [&](Volume& occupancy) {
+      occupancy.data<uint8_t>()[0] = 7;
+      return box;
+    });
+    QCOMPARE(int(shown->occupancy->data<uint8_t>()[0]), 7);
+    QCOMPARE(changed.size(), std::size_t(2));
+    QCOMPARE(changed[1].lo, box.lo);
+    doc.setOccupancy(other, std::make_shared<Volume>(other->geometry(), ScalarType::UInt8));
+    doc.editOccupancy(other, [&](Volume&) { return box; });
+    QCOMPARE(changed.size(), std::size_t(2));  // not shown: nothing to redraw
+    // A new segmentation with its warnings (a resampled one says so).
+    QSignalSpy replaced(&doc, &Document::segmentationReplaced);
+    doc.setSegmentation(1, shown->segmentation, {{"resampled", "segmentation resampled onto the scan"}});
+    QCOMPARE(replaced.count(), 1);
+    QCOMPARE(QString::fromStdString(shown->warnings.back().code), QString("resampled"));
+  }
+
   void criticalDefaults() {
     QVERIFY(isCriticalByDefault("Facial_Nerve"));
     QVERIFY(isCriticalByDefault("Sinus_+_Dura"));

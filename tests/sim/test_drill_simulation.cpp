@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "DrillFixtures.h"
+#include "core/DrilledAnatomy.h"
 #include "sim/DrillSimulation.h"
 #include "sim/ScenarioRunner.h"
 
@@ -251,16 +252,35 @@ class TestDrillSimulation : public QObject {
     QCOMPARE(restorations, removals);
   }
 
-  void drilledSegmentationClearsRemovedVoxels() {
+  void drilledAnatomyClearsRemovedVoxels() {
     auto block = test::makeBlock(8.0, 0.2);
     DrillSimulation sim(*block);
     runScenario(sim, straightStroke(-3, 3, 4, 3, 2.0));
-    const Segmentation drilled = sim.drilledSegmentation();
-    std::size_t cleared = 0;
-    const uint8_t* lab = drilled.layer(0).data<uint8_t>();
-    for (std::size_t v = 0; v < sim.material().voxelCount(); ++v) cleared += lab[v] == 0;
+    const auto drilled = drilledAnatomy(*block, sim.removedMask());
+    std::size_t cleared = 0, empty = 0;
+    const uint8_t* lab = drilled->segmentation->layer(0).data<uint8_t>();
+    const uint8_t* occ = drilled->occupancy->data<uint8_t>();
+    for (std::size_t v = 0; v < sim.material().voxelCount(); ++v) {
+      cleared += lab[v] == 0;
+      empty += occ[v] == 0;
+    }
     QCOMPARE(uint64_t(cleared), sim.removalEvents());
+    QCOMPARE(empty, cleared);
     QVERIFY(cleared > 0);
+    QVERIFY(drilled->image == drilled->segmentation->layerPtr(0));  // the label image follows
+  }
+
+  // A voxel removed before the session (a loaded drilled state) stays removed in the result.
+  void earlierRemovalsStayRemoved() {
+    auto block = test::makeBlock(4.0, 0.2);
+    auto occupancy = std::make_shared<Volume>(block->geometry(), ScalarType::UInt8);
+    std::fill(occupancy->bytes().begin(), occupancy->bytes().end(), uint8_t(255));
+    occupancy->data<uint8_t>()[5] = 0;
+    block->occupancy = occupancy;
+    DrillSimulation sim(*block);
+    const std::vector<uint8_t> removed = sim.removedMask();
+    QCOMPARE(int(removed[5]), 1);
+    QCOMPARE(std::count(removed.begin(), removed.end(), uint8_t(1)), std::ptrdiff_t(1));
   }
 };
 

@@ -1,8 +1,9 @@
 #pragma once
-// A live drilling session in the workstation: the haptic loop on its own thread over the active
-// data set, the devices feeding it, and what comes back drained at display rate: carved voxels
-// into the displayed occupancy (the views upload only the touched box), the drill pose, force,
-// removed volume, warnings and the drill sound.
+// A live drilling session in the workstation and in fivrs-session: the engine (engine/DrillEngine:
+// simulation, haptic thread, recorder) over the active data set, the devices feeding it, and what
+// comes back drained at display rate: carved voxels into the displayed occupancy through the
+// Document (the views upload only the touched box), the drill pose, force, removed volume,
+// warnings and the drill sound. The Qt side of a session; the rules live in the engine.
 #include <QObject>
 #include <QString>
 #include <QStringList>
@@ -28,12 +29,11 @@ namespace devices {
 class HapticDevice;
 class InputMixer;
 }
+namespace engine { class DrillEngine; }
 namespace recording { class SessionRecorder; }
-namespace sim { class GazeQueue; }
 namespace sim {
-class DrillSimulation;
+class GazeQueue;
 class SimulationChannel;
-class SimulationThread;
 }
 
 class DrillSession : public QObject {
@@ -50,7 +50,7 @@ class DrillSession : public QObject {
   // set carries the replay's occupancy, which drilling would take over.
   using DrillRefusal = std::function<QString(const Dataset&)>;
   void setDrillRefusal(DrillRefusal refusal) { refusal_ = std::move(refusal); }
-  bool active() const { return thread_ != nullptr; }
+  bool active() const;
   std::shared_ptr<Dataset> dataset() const { return dataset_; }
 
   // The devices' mixer writes the input the haptic thread reads (owned by the session).
@@ -80,7 +80,7 @@ class DrillSession : public QObject {
   // Seconds since this session's simulation started: its clock (the recording's), readable
   // from any thread; -1 before the first start.
   std::function<double()> sessionClock() const;
-  bool recording() const { return recorder_ != nullptr; }
+  bool recording() const { return recorder() != nullptr; }
   // Ends the running session's recording (files closed cleanly) while drilling goes on. A new
   // recording starts with the next start(): a recording always begins on the intact anatomy, so
   // replaying it stays exact.
@@ -128,11 +128,9 @@ class DrillSession : public QObject {
   Document* document_;
   std::shared_ptr<Dataset> dataset_;
   DrillRefusal refusal_;
-  std::unique_ptr<sim::DrillSimulation> sim_;
-  std::unique_ptr<sim::SimulationThread> thread_;
+  std::unique_ptr<engine::DrillEngine> engine_;  // the running or last session's
   std::shared_ptr<sim::SimulationChannel> channel_;
-  std::shared_ptr<sim::SimulationChannel> recordChannel_;
-  std::unique_ptr<recording::SessionRecorder> recorder_;
+  recording::SessionRecorder* recorder() const;
   QString recordFolder_, participant_ = QStringLiteral("anonymous");
   QStringList lastFiles_;
   bool startRecorder();

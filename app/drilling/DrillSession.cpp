@@ -1,9 +1,7 @@
 #include "DrillSession.h"
 
 #include <QDateTime>
-#include <QElapsedTimer>
 #include <QFileInfo>
-#include <QThread>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -11,14 +9,11 @@
 #include "DrillSoundPlayer.h"
 #include "model/Document.h"
 #include "devices/HapticDevice.h"
-#include "io/recording/RecordingMetadata.h"
-#include "io/replay/ReplayCarving.h"
-#include "io/recording/SessionRecorder.h"
 #include "devices/InputMixer.h"
+#include "engine/DrillEngine.h"
+#include "io/recording/SessionRecorder.h"
 #include "sim/DrillSimulation.h"
 #include "sim/OccupancyMirror.h"
-#include "sim/streams/SimulationChannel.h"
-#include "sim/SimulationThread.h"
 
 namespace fivrs {
 
@@ -36,6 +31,8 @@ DrillSession::DrillSession(Document* document, QObject* parent)
 
 DrillSession::~DrillSession() { stop(); }
 
+bool DrillSession::active() const { return engine_ && engine_->running(); }
+
 bool DrillSession::start(QString* error) {
   stop();
   std::shared_ptr<Dataset> dataset = document_->activeDataset();
@@ -47,46 +44,31 @@ bool DrillSession::start(QString* error) {
     if (error) *error = why;
     return false;
   }
-  try {
-    sim_ = std::make_unique<sim::DrillSimulation>(*dataset, params_);
-  } catch (const std::invalid_argument& e) {
-    if (error) *error = tr("'%1' cannot be drilled: %2").arg(QString::fromStdString(dataset->name), e.what());
-    return false;
-  } catch (const std::bad_alloc&) {
-    if (error) *error = tr("Not enough memory to drill '%1'.").arg(QString::fromStdString(dataset->name));
+  std::string why;
+  engine_ = engine::DrillEngine::create(dataset, params_, &why);
+  if (!engine_) {
+    if (error) *error = QString::fromStdString(why);
     return false;
   }
   dataset_ = dataset;
   // The views carve from the displayed occupancy; it starts as the simulation's.
-  dataset_->occupancy = sim_->occupancyVolume();
-  document_->notifyVoxelsChanged(dataset_->geometry().wholeBox());
-
-  sim::ChannelOptions options;
-  channel_ = std::make_shared<sim::SimulationChannel>(options);
-  sim_->subscribe(channel_);
+  document_->setOccupancy(dataset_, engine_->simulation().occupancyVolume());
+  channel_ = engine_->addChannel();
   startRecorder();
-  warningDistance_.assign(sim_->material().segments().size(), std::numeric_limits<double>::infinity());
+  warningDistance_.assign(engine_->simulation().material().segments().size(), std::numeric_limits<double>::infinity());
   warningText_.clear();
 
   placeGoalAboveAnatomy();
-  mixer_->setBurr(sim_->state().burrSpec);
+  mixer_->setBurr(engine_->simulation().state().burrSpec);
   mixer_->start();
-  thread_ = std::make_unique<sim::SimulationThread>(*sim_);
   // The loop ticks on a steady clock from here: the session clock for eye-tracker samples.
   clockOrigin_->store(std::chrono::steady_clock::now().time_since_epoch().count());
-  thread_->start(
-      [this, staleTicks = uint64_t(0.25 * params_.rateHz), lastFresh = uint64_t(0)](
-          uint64_t tick, double, sim::DrillInput& in, sim::Burr&) mutable {
-        bool fresh = false;
-        in = input_.read(&fresh);
-        // The mixer publishes every few ms; silence for a quarter second means the GUI thread
-        // (and with it the devices) stalled: stop the drill rather than keep the last command.
-        if (fresh) lastFresh = tick;
-        else if (tick - lastFresh > staleTicks) in.drillOn = false;
-        if (devices::HapticDevice* h = haptic_.load(std::memory_order_acquire)) h->setForce(sim_->state().force);
-        return true;
-      },
-      sim::Pacing::RealTime);
+  engine::RealTimeIo io;
+  io.input = &input_;
+  io.force = [this](const Vec3& force) {
+    if (devices::HapticDevice* h = haptic_.load(std::memory_order_acquire)) h->setForce(force);
+  };
+  engine_->start(std::move(io));
   lastTicks_ = 0;
   lastDrainMs_ = QDateTime::currentMSecsSinceEpoch();
   drainTimer_.start();
@@ -97,12 +79,11 @@ bool DrillSession::start(QString* error) {
 }
 
 void DrillSession::stop() {
-  if (!thread_) return;
-  thread_->stop();
+  if (!active()) return;
+  engine_->stop();
   drainTimer_.stop();
   mixer_->stop();
   drain();
-  thread_.reset();
   closeRecorder();
   if (sound_) sound_->setRunning(false);
   warningText_.clear();
@@ -112,15 +93,17 @@ void DrillSession::stop() {
 }
 
 void DrillSession::recordCameraFrame(CameraFrame frame) {
-  if (recorder_ && cameraWidth_ > 0) recorder_->cameraInput().push(std::move(frame));
+  if (recorder() && cameraWidth_ > 0) recorder()->cameraInput().push(std::move(frame));
 }
 
 void DrillSession::recordCameraPose(double time, const sim::Pose& pose) {
-  if (recorder_) recorder_->cameraInput().pushPose(time, pose);
+  if (recorder()) recorder()->cameraInput().pushPose(time, pose);
 }
 
+recording::SessionRecorder* DrillSession::recorder() const { return engine_ ? engine_->recorder() : nullptr; }
+
 sim::GazeQueue* DrillSession::gazeInput() const {
-  return recorder_ && recordGaze_ ? &recorder_->gazeInput() : nullptr;
+  return recorder() && recordGaze_ ? &recorder()->gazeInput() : nullptr;
 }
 
 std::function<double()> DrillSession::sessionClock() const {
@@ -132,35 +115,20 @@ std::function<double()> DrillSession::sessionClock() const {
   };
 }
 
-void DrillSession::stopRecording() {
-  if (!recorder_) return;
-  if (thread_) {
-    sim::SimulationCommand c;
-    c.kind = sim::SimulationCommand::Kind::Unsubscribe;
-    c.channel = recordChannel_;
-    // The loop applies commands between ticks: detached within a few milliseconds.
-    while (!thread_->post(c)) QThread::msleep(1);
-    QElapsedTimer wait;
-    wait.start();
-    while (recordChannel_->subscribed() && wait.elapsed() < 2000) QThread::msleep(1);
-  }
-  closeRecorder();
-}
+void DrillSession::stopRecording() { closeRecorder(); }
 
 void DrillSession::closeRecorder() {
-  if (!recorder_) return;
-  recorder_->stop();
+  if (!recorder()) return;
+  engine_->stopRecording();
   lastFiles_.clear();
-  for (const std::string& f : recorder_->files()) lastFiles_ << QString::fromStdString(f);
+  for (const std::string& f : engine_->recordedFiles()) lastFiles_ << QString::fromStdString(f);
   emit eventLogged(tr("Recorded %1 file(s) in %2").arg(lastFiles_.size()).arg(recordFolder_));
-  recorder_.reset();
-  recordChannel_.reset();
 }
 
 qint64 DrillSession::recordingBytes() const {
-  if (!recorder_) return 0;
+  if (!recorder()) return 0;
   qint64 bytes = 0;
-  for (const std::string& f : recorder_->files()) bytes += QFileInfo(QString::fromStdString(f)).size();
+  for (const std::string& f : recorder()->files()) bytes += QFileInfo(QString::fromStdString(f)).size();
   return bytes;
 }
 
@@ -170,22 +138,17 @@ void DrillSession::setRecording(const QString& folder, const QString& participan
 }
 
 QStringList DrillSession::recordedFiles() const {
-  if (!recorder_) return lastFiles_;
+  if (!recorder()) return lastFiles_;
   QStringList files;
-  for (const std::string& f : recorder_->files()) files << QString::fromStdString(f);
+  for (const std::string& f : recorder()->files()) files << QString::fromStdString(f);
   return files;
 }
 
 bool DrillSession::startRecorder() {
   lastFiles_.clear();
   if (recordFolder_.isEmpty()) return false;
-  sim::ChannelOptions options;
-  options.occupancy = false;  // the recorder keeps removals, not fractional occupancy
-  recordChannel_ = std::make_shared<sim::SimulationChannel>(options);
-  sim_->subscribe(recordChannel_);
   recording::RecorderOptions ro;
   ro.folder = recordFolder_.toStdString();
-  ro.initialBurr = sim_->state().burrSpec;
   ro.gaze = recordGaze_;
   ro.cameraWidth = cameraWidth_;
   ro.cameraHeight = cameraHeight_;
@@ -198,10 +161,7 @@ bool DrillSession::startRecorder() {
       emit eventLogged(message);
     }, Qt::QueuedConnection);
   };
-  recorder_ = std::make_unique<recording::SessionRecorder>(
-      ro, recording::RecordingMetadata::fromDataset(*dataset_, recording::anatomySha256(*dataset_), participant_.toStdString()),
-      *recordChannel_);
-  const bool ok = recorder_->start();
+  const bool ok = engine_->startRecording(ro, participant_.toStdString());
   if (ok) emit eventLogged(tr("Recording to %1 as '%2'").arg(recordFolder_, participant_));
   return ok;
 }
@@ -235,63 +195,43 @@ void DrillSession::setHapticDevice(devices::HapticDevice* device) {
 
 void DrillSession::setBurr(const sim::Burr& burr) {
   mixer_->setBurr(burr);
-  if (!thread_) return;
-  sim::SimulationCommand c;
-  c.kind = sim::SimulationCommand::Kind::SetBurr;
-  c.burr = burr;
-  thread_->post(c);
+  if (active()) engine_->setBurr(burr);
 }
 
 void DrillSession::setParameters(const sim::DrillParameters& parameters) {
   params_ = parameters;
-  if (!thread_) return;
-  sim::SimulationCommand c;
-  c.kind = sim::SimulationCommand::Kind::SetParameters;
-  c.parameters = parameters;
-  thread_->post(c);
+  if (active()) engine_->setParameters(parameters);
 }
 
 void DrillSession::undoStroke() {
-  if (!thread_) return;
-  sim::SimulationCommand c;
-  c.kind = sim::SimulationCommand::Kind::UndoStroke;
-  thread_->post(c);
+  if (active()) engine_->undoStroke();
 }
 
 void DrillSession::noteEvent(sim::SimEventKind kind, double value) {
-  if (!thread_) return;
-  sim::SimulationCommand c;
-  c.kind = sim::SimulationCommand::Kind::Note;
-  c.event.kind = kind;
-  c.event.value = value;
-  thread_->post(c);
+  if (active()) engine_->note(kind, value);
 }
 
 void DrillSession::resetAnatomy() {
-  if (!thread_) return;
-  sim::SimulationCommand c;
-  c.kind = sim::SimulationCommand::Kind::Reset;
-  thread_->post(c);
+  if (active()) engine_->reset();
 }
 
-double DrillSession::worstTickMicros() const { return thread_ ? thread_->worstTickMicros() : 0.0; }
+double DrillSession::worstTickMicros() const { return active() ? engine_->worstTickMicros() : 0.0; }
 
 QString DrillSession::segmentName(int index) const {
-  if (!sim_ || index < 0 || index >= int(sim_->material().segments().size())) return tr("material");
-  return QString::fromStdString(sim_->material().segments()[std::size_t(index)].name);
+  if (!engine_ || index < 0 || index >= int(engine_->simulation().material().segments().size())) return tr("material");
+  return QString::fromStdString(engine_->simulation().material().segments()[std::size_t(index)].name);
 }
 
 void DrillSession::drain() {
-  if (!sim_ || !channel_) return;
+  if (!engine_ || !channel_) return;
   // Carved voxels: into the displayed occupancy, one box per drain.
-  VoxelBox dirty;
   changes_.resize(1 << 16);
-  for (;;) {
-    const std::size_t n = channel_->occupancy()->popMany(changes_.data(), changes_.size());
-    if (!n) break;
-    if (dataset_ && dataset_->occupancy) dirty.merge(sim::applyOccupancyChanges(*dataset_->occupancy, changes_.data(), n));
-  }
-  if (document_->activeDataset() == dataset_) document_->notifyVoxelsChanged(dirty);
+  document_->editOccupancy(dataset_, [this](Volume& occupancy) {
+    VoxelBox dirty;
+    while (const std::size_t n = channel_->occupancy()->popMany(changes_.data(), changes_.size()))
+      dirty.merge(sim::applyOccupancyChanges(occupancy, changes_.data(), n));
+    return dirty;
+  });
   sim::VoxelRemoval removal;
   while (channel_->removals()->pop(removal)) {}
   sim::VoxelRestoration restoration;
@@ -304,8 +244,8 @@ void DrillSession::drain() {
   while (channel_->events()->pop(e)) handleEvent(e);
 
   const qint64 now = QDateTime::currentMSecsSinceEpoch();
-  if (thread_ && now - lastDrainMs_ >= 500) {
-    const uint64_t ticks = thread_->ticks();
+  if (active() && now - lastDrainMs_ >= 500) {
+    const uint64_t ticks = engine_->ticks();
     measuredRateHz_ = double(ticks - lastTicks_) * 1000.0 / double(now - lastDrainMs_);
     lastTicks_ = ticks;
     lastDrainMs_ = now;
@@ -354,14 +294,9 @@ void DrillSession::handleEvent(const sim::SimEvent& e) {
 }
 
 std::shared_ptr<Dataset> DrillSession::drilledDataset() const {
-  if (!dataset_ || !dataset_->segmentation || !dataset_->occupancy) return nullptr;
-  // Removed: material the session started with that has less than half of it left, the same
-  // rule as the simulation's own result; the replay's code applies it to the anatomy.
-  const uint8_t* occ = dataset_->occupancy->data<uint8_t>();
-  const std::vector<uint8_t>& initial = sim_->material().initialOccupancy();
-  std::vector<uint8_t> removed(initial.size(), 0);
-  for (std::size_t v = 0; v < removed.size(); ++v) removed[v] = initial[v] && occ[v] < sim::MaterialGrid::kSolidThreshold;
-  auto out = recording::drilledAnatomy(*dataset_, removed);
+  if (!engine_ || !dataset_ || !dataset_->segmentation || !dataset_->occupancy) return nullptr;
+  // From the displayed occupancy, so it is safe while the loop runs (the engine's one rule).
+  auto out = engine_->drilledAnatomy(dataset_->occupancy->data<uint8_t>());
   out->occupancy.reset();
   return out;
 }

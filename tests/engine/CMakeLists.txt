@@ -1,0 +1,1 @@
+fivrs_add_test(test_drill_engine SOURCES test_drill_engine.cpp LIBS fivrs_engine fivrs_io_replay)
