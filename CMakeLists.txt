@@ -11,12 +11,17 @@ set(CMAKE_AUTOMOC ON)
 set(CMAKE_AUTORCC ON)
 
 option(FIVRS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(FIVRS_SANITIZE_THREAD "Build with ThreadSanitizer (the tsan preset: threaded modules and their tests)" OFF)
 option(FIVRS_BUILD_TESTS "Build the test suite" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow)
 if(FIVRS_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(FIVRS_SANITIZE_THREAD)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Test)

@@ -68,7 +68,7 @@ void DrillEngine::stopRecording() {
     sim::SimulationCommand c;
     c.kind = sim::SimulationCommand::Kind::Unsubscribe;
     c.channel = recordChannel_;
-    post(c);
+    send(c);
     // The loop applies commands between ticks: detached within a few milliseconds.
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(2);
     while (recordChannel_->subscribed() && std::chrono::steady_clock::now() < deadline)
@@ -116,55 +116,41 @@ void DrillEngine::stop() {
 uint64_t DrillEngine::ticks() const { return thread_ ? thread_->ticks() : 0; }
 double DrillEngine::worstTickMicros() const { return thread_ ? thread_->worstTickMicros() : 0.0; }
 
-void DrillEngine::post(const sim::SimulationCommand& command) {
+void DrillEngine::send(const sim::SimulationCommand& command) {
+  if (!thread_) return sim::applyCommand(*sim_, command);
   // The queue holds many commands; a full one empties within a tick.
   while (!thread_->post(command)) std::this_thread::sleep_for(std::chrono::milliseconds(1));
 }
 
-void DrillEngine::setBurr(const sim::Burr& burr) {
-  if (!thread_) return sim_->setBurr(burr);
+namespace {
+sim::SimulationCommand command(sim::SimulationCommand::Kind kind) {
   sim::SimulationCommand c;
-  c.kind = sim::SimulationCommand::Kind::SetBurr;
+  c.kind = kind;
+  return c;
+}
+}  // namespace
+
+void DrillEngine::setBurr(const sim::Burr& burr) {
+  sim::SimulationCommand c = command(sim::SimulationCommand::Kind::SetBurr);
   c.burr = burr;
-  post(c);
+  send(c);
 }
 
 void DrillEngine::setParameters(const sim::DrillParameters& parameters) {
   params_ = parameters;
-  if (!thread_) return sim_->setParameters(parameters);
-  sim::SimulationCommand c;
-  c.kind = sim::SimulationCommand::Kind::SetParameters;
+  sim::SimulationCommand c = command(sim::SimulationCommand::Kind::SetParameters);
   c.parameters = parameters;
-  post(c);
+  send(c);
 }
 
-void DrillEngine::undoStroke() {
-  if (!thread_) {
-    sim_->undoLastStroke();
-    return;
-  }
-  sim::SimulationCommand c;
-  c.kind = sim::SimulationCommand::Kind::UndoStroke;
-  post(c);
-}
-
-void DrillEngine::reset() {
-  if (!thread_) {
-    sim_->reset();
-    return;
-  }
-  sim::SimulationCommand c;
-  c.kind = sim::SimulationCommand::Kind::Reset;
-  post(c);
-}
+void DrillEngine::undoStroke() { send(command(sim::SimulationCommand::Kind::UndoStroke)); }
+void DrillEngine::reset() { send(command(sim::SimulationCommand::Kind::Reset)); }
 
 void DrillEngine::note(sim::SimEventKind kind, double value) {
-  if (!thread_) return sim_->note(kind, value);
-  sim::SimulationCommand c;
-  c.kind = sim::SimulationCommand::Kind::Note;
+  sim::SimulationCommand c = command(sim::SimulationCommand::Kind::Note);
   c.event.kind = kind;
   c.event.value = value;
-  post(c);
+  send(c);
 }
 
 std::shared_ptr<Dataset> DrillEngine::drilledAnatomy(const uint8_t* occupancy) const {

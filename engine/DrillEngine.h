@@ -90,7 +90,8 @@ class DrillEngine {
  private:
   DrillEngine(std::shared_ptr<const Dataset> anatomy, std::unique_ptr<sim::DrillSimulation> sim,
               const sim::DrillParameters& parameters);
-  void post(const sim::SimulationCommand& command);
+  // To the loop between ticks while it runs, else to the simulation at once.
+  void send(const sim::SimulationCommand& command);
 
   std::shared_ptr<const Dataset> anatomy_;
   std::unique_ptr<sim::DrillSimulation> sim_;

@@ -1,8 +1,9 @@
 #!/bin/bash
 # Installs what is needed, checks the includes against ARCHITECTURE.md's dependency table, builds,
 # and runs the whole test suite (ctest), then the same suite under AddressSanitizer +
-# UndefinedBehaviorSanitizer, then the import parsers' libFuzzer targets for a bounded time
-# (FIVRS_FUZZ_SECONDS per target). .ci/run runs exactly this.
+# UndefinedBehaviorSanitizer, then the threaded modules' tests under ThreadSanitizer, then the
+# import parsers' libFuzzer targets for a bounded time (FIVRS_FUZZ_SECONDS per target). .ci/run
+# runs exactly this.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
@@ -16,6 +17,12 @@ if [ "${FIVRS_SKIP_ASAN:-0}" != 1 ]; then
   cmake --preset asan
   cmake --build --preset asan -j "$jobs"
   ctest --preset asan -j "$jobs"
+fi
+# ThreadSanitizer on the threaded modules' tests (simulation, engine, devices, recording).
+if [ "${FIVRS_SKIP_TSAN:-0}" != 1 ]; then
+  cmake --preset tsan
+  cmake --build --preset tsan -j "$jobs"
+  ctest --preset tsan -j "$jobs"
 fi
 if [ "${FIVRS_SKIP_FUZZ:-0}" != 1 ]; then
   FIVRS_FUZZ_SECONDS="${FIVRS_FUZZ_SECONDS:-30}" bash scripts/fuzz.sh

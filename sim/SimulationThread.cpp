@@ -25,18 +25,20 @@ void SimulationThread::wait() {
   if (thread_.joinable()) thread_.join();
 }
 
+void applyCommand(DrillSimulation& sim, const SimulationCommand& c) {
+  switch (c.kind) {
+    case SimulationCommand::Kind::SetBurr: sim.setBurr(c.burr); break;
+    case SimulationCommand::Kind::SetParameters: sim.setParameters(c.parameters); break;
+    case SimulationCommand::Kind::UndoStroke: sim.undoLastStroke(); break;
+    case SimulationCommand::Kind::Reset: sim.reset(); break;
+    case SimulationCommand::Kind::Unsubscribe: sim.unsubscribe(c.channel); break;
+    case SimulationCommand::Kind::Note: sim.note(c.event.kind, c.event.value); break;
+  }
+}
+
 void SimulationThread::applyCommands() {
   SimulationCommand c;
-  while (commands_.pop(c)) {
-    switch (c.kind) {
-      case SimulationCommand::Kind::SetBurr: sim_.setBurr(c.burr); break;
-      case SimulationCommand::Kind::SetParameters: sim_.setParameters(c.parameters); break;
-      case SimulationCommand::Kind::UndoStroke: sim_.undoLastStroke(); break;
-      case SimulationCommand::Kind::Reset: sim_.reset(); break;
-      case SimulationCommand::Kind::Unsubscribe: sim_.unsubscribe(c.channel); break;
-      case SimulationCommand::Kind::Note: sim_.note(c.event.kind, c.event.value); break;
-    }
-  }
+  while (commands_.pop(c)) applyCommand(sim_, c);
 }
 
 void SimulationThread::run(InputProvider provider, Pacing pacing) {

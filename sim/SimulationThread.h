@@ -25,6 +25,10 @@ struct SimulationCommand {
   std::shared_ptr<SimulationChannel> channel;
 };
 
+// Applies one command to the simulation: what the loop does between ticks, and what a front does
+// directly while no loop runs.
+void applyCommand(DrillSimulation& simulation, const SimulationCommand& command);
+
 enum class Pacing { RealTime, AsFastAsPossible };
 
 class SimulationThread {

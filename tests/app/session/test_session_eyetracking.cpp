@@ -32,6 +32,17 @@ bool startStandIn(QProcess& p, int port) {
   return false;
 }
 
+// Reads the session's output into `log` until it contains `line`, the session ends, or `ms` pass.
+bool readUntil(QProcess& session, QByteArray& log, const char* line, int ms) {
+  QElapsedTimer waited;
+  waited.start();
+  while (!log.contains(line) && session.state() == QProcess::Running && waited.elapsed() < ms) {
+    session.waitForReadyRead(200);
+    log += session.readAll();
+  }
+  return log.contains(line);
+}
+
 }  // namespace
 
 class TestSessionEyeTracking : public QObject {
@@ -50,13 +61,7 @@ class TestSessionEyeTracking : public QObject {
     // The tracker goes away only once the session has it: a session starts in a few seconds
     // here, in 10 to 20 s in the ASan build on two cores (it would miss the whole loss).
     QByteArray log;
-    QElapsedTimer starting;
-    starting.start();
-    while (!log.contains("Eye tracker connected") && session.state() == QProcess::Running && starting.elapsed() < 90000) {
-      session.waitForReadyRead(200);
-      log += session.readAll();
-    }
-    QVERIFY2(log.contains("Eye tracker connected"), log.constData());
+    QVERIFY2(readUntil(session, log, "Eye tracker connected", 90000), log.constData());
     QTest::qWait(2000);  // the scenario, not a wait for a result: two seconds of gaze before the loss
     // The tracker goes away (the client declares it lost after about two seconds), stays away
     // four seconds in all, and comes back on the same port.
@@ -64,11 +69,7 @@ class TestSessionEyeTracking : public QObject {
     standIn.waitForFinished(3000);
     QElapsedTimer away;
     away.start();
-    while (!log.contains("Eye tracker lost") && session.state() == QProcess::Running && away.elapsed() < 30000) {
-      session.waitForReadyRead(200);
-      log += session.readAll();
-    }
-    QVERIFY2(log.contains("Eye tracker lost"), log.constData());
+    QVERIFY2(readUntil(session, log, "Eye tracker lost", 30000), log.constData());
     QCOMPARE(session.state(), QProcess::Running);  // the session runs on without it
     if (away.elapsed() < 4000) QTest::qWait(int(4000 - away.elapsed()));
     QProcess again;
