@@ -1,9 +1,10 @@
 #pragma once
-// The few vector and quaternion operations the mixer needs on top of sim/Pose.h (quaternions are
-// x, y, z, w like sim::Quat).
+// The few vector and quaternion operations the mixer needs on top of sim/streams/Pose.h (quaternions are
+// x, y, z, w like sim::Quat; the math is GLM's, through sim/streams/PoseGlm.h).
 #include <cmath>
 
 #include "sim/streams/Pose.h"
+#include "sim/streams/PoseGlm.h"
 
 namespace fivrs::devices {
 
@@ -13,23 +14,21 @@ inline Vec3 scale(const Vec3& a, double s) { return {a[0] * s, a[1] * s, a[2] * 
 inline double norm(const Vec3& a) { return std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]); }
 
 inline sim::Quat quatMultiply(const sim::Quat& a, const sim::Quat& b) {
-  return {a[3] * b[0] + a[0] * b[3] + a[1] * b[2] - a[2] * b[1],
-          a[3] * b[1] - a[0] * b[2] + a[1] * b[3] + a[2] * b[0],
-          a[3] * b[2] + a[0] * b[1] - a[1] * b[0] + a[2] * b[3],
-          a[3] * b[3] - a[0] * b[0] - a[1] * b[1] - a[2] * b[2]};
+  return sim::fromGlm(sim::toGlm(a) * sim::toGlm(b));
 }
-inline sim::Quat quatConjugate(const sim::Quat& q) { return {-q[0], -q[1], -q[2], q[3]}; }
+inline sim::Quat quatConjugate(const sim::Quat& q) { return sim::fromGlm(glm::conjugate(sim::toGlm(q))); }
 inline sim::Quat quatNormalized(const sim::Quat& q) {
-  const double n = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+  const glm::dquat g = sim::toGlm(q);
+  const double n = glm::length(g);
   if (!(n > 1e-12) || !std::isfinite(n)) return {0, 0, 0, 1};
-  return {q[0] / n, q[1] / n, q[2] / n, q[3] / n};
+  return sim::fromGlm(g / n);
 }
 // The rotation by |v| radians about v.
 inline sim::Quat quatFromRotationVector(const Vec3& v) {
-  const double angle = norm(v);
+  const glm::dvec3 g = sim::toGlm(v);
+  const double angle = glm::length(g);
   if (angle < 1e-15) return {0, 0, 0, 1};
-  const double s = std::sin(0.5 * angle) / angle;
-  return {v[0] * s, v[1] * s, v[2] * s, std::cos(0.5 * angle)};
+  return sim::fromGlm(glm::angleAxis(angle, g / angle));
 }
 
 }  // namespace fivrs::devices

@@ -383,7 +383,7 @@ std::shared_ptr<Volume> PixelDecoder::decode(const std::vector<DicomFile>& files
   bool ok = false;
   for (ScalarType type : {t.type, ScalarType::Float32}) {
     vol.reset();
-    // The workstation's one memory guard (io/MemoryGuard.h): MemAvailable before allocating.
+    // The workstation's one memory guard (io/common/MemoryGuard.h): MemAvailable before allocating.
     const auto& d = plan.geometry.dims;
     const auto bytes = checkedVolumeBytes(static_cast<std::uint64_t>(d[0]), static_cast<std::uint64_t>(d[1]),
                                           static_cast<std::uint64_t>(d[2]), scalarSize(type));

@@ -3,7 +3,7 @@
 // Salvucci & Goldberg 2000), blinks from confidence drops, pupil diameter per eye, and dwell
 // time per segment through a function that says which segment a gaze point looks at (a live
 // session makes one from the segmentation camera's label images: LabelImageSegmentMap below; a
-// recording from its recorded frames: io/recording/GazeSegmentation.h + sampleSegmentFunction).
+// recording from its recorded frames: io/replay/GazeSegmentation.h + sampleSegmentFunction).
 //
 // Definitions:
 // - valid sample: confidence >= minConfidence. Only valid samples make fixations, dwell and

@@ -1,6 +1,8 @@
 #pragma once
 // Positions in patient LPS millimetres and orientations as unit quaternions (x, y, z, w), the
-// recording's layout. The drill's local +z axis points from the burr towards the handle.
+// recording's layout. The drill's local +z axis points from the burr towards the handle. The
+// quaternion math is GLM's (PoseGlm.h converts); fivrs-bench's pose_rotate_glm_vs_hand_ratio
+// measures it against the hand-written formula it replaced.
 #include <array>
 
 #include "core/ImageGeometry.h"
