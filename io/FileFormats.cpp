@@ -12,10 +12,6 @@
 namespace fivrs {
 namespace {
 
-LoadResult readIgnoringOptions(LoadResult (*reader)(const std::string&), const std::string& path) {
-  return reader(path);
-}
-
 std::vector<FileFormat> makeFormats() {
   std::vector<FileFormat> f(5);
   // Slicer's segmentation first: its ending contains ".nrrd".
@@ -23,7 +19,7 @@ std::vector<FileFormat> makeFormats() {
   f[0].description = "3D Slicer segmentation";
   f[0].endings = f[0].writeEndings = {".seg.nrrd"};
   f[0].holdsSegmentations = true;
-  f[0].read = [](const std::string& p, const LoadOptions&) { return readIgnoringOptions(readNrrd, p); };
+  f[0].read = [](const std::string& p, const LoadOptions&) { return readNrrd(p); };
   f[0].writes = FormatContents::Segmentation;
   f[0].write = [](const Dataset& d, const std::string& p, std::string* e) { return writeSegNrrd(d, p, e); };
 
@@ -38,14 +34,14 @@ std::vector<FileFormat> makeFormats() {
   f[2].name = "nifti";
   f[2].description = "NIfTI image";
   f[2].endings = f[2].writeEndings = {".nii.gz", ".nii"};
-  f[2].read = [](const std::string& p, const LoadOptions&) { return readIgnoringOptions(readNifti, p); };
+  f[2].read = [](const std::string& p, const LoadOptions&) { return readNifti(p); };
   f[2].write = [](const Dataset& d, const std::string& p, std::string* e) { return writeNifti(*d.image, p, e); };
 
   f[3].name = "adf-png";
   f[3].description = "FIVRS/AMBF volume";
   f[3].endings = f[3].writeEndings = {".yaml", ".yml"};
   f[3].holdsSegmentations = true;
-  f[3].read = [](const std::string& p, const LoadOptions&) { return readIgnoringOptions(readAdf, p); };
+  f[3].read = [](const std::string& p, const LoadOptions&) { return readAdf(p); };
   f[3].writes = FormatContents::Segmentation;
   f[3].write = [](const Dataset& d, const std::string& p, std::string* e) { return writeAdf(d, p, e); };
 
@@ -119,18 +115,18 @@ std::string writeFilters(FormatContents contents) {
   return join(filters, ";;");
 }
 
-std::string writableEndings(FormatContents contents) {
+namespace {
+// The endings written, of the formats that store `only` (null: all).
+std::string endingsWritten(const FormatContents* only) {
   std::vector<std::string> endings;
   for (const FileFormat& f : fileFormats())
-    if (f.writes == contents) endings.insert(endings.end(), f.writeEndings.begin(), f.writeEndings.end());
+    if (!only || f.writes == *only) endings.insert(endings.end(), f.writeEndings.begin(), f.writeEndings.end());
   return join(endings, ", ");
 }
+}  // namespace
 
-std::string writableEndings() {
-  std::vector<std::string> endings;
-  for (const FileFormat& f : fileFormats()) endings.insert(endings.end(), f.writeEndings.begin(), f.writeEndings.end());
-  return join(endings, ", ");
-}
+std::string writableEndings(FormatContents contents) { return endingsWritten(&contents); }
+std::string writableEndings() { return endingsWritten(nullptr); }
 
 std::string readableFormats() {
   std::vector<std::string> names;
