@@ -83,7 +83,6 @@ RecordingsDock::RecordingsDock(Document* document, View3DWidget* view3D, QWidget
 
   connect(model_, &ReplayModel::recordingChanged, this, &RecordingsDock::onRecordingChanged);
   connect(model_, &ReplayModel::timeChanged, this, &RecordingsDock::onTimeChanged);
-  connect(model_, &ReplayModel::voxelsChanged, this, &RecordingsDock::onVoxelsChanged);
   connect(model_, &ReplayModel::playingChanged, this, [this](bool playing) {
     playButton_->setText(playing ? tr("Pause") : tr("Play"));
   });
@@ -252,12 +251,6 @@ void RecordingsDock::onTimeChanged(double t) {
   }
   updateEventColours(t);
   updateDrill();
-}
-
-void RecordingsDock::onVoxelsChanged(const VoxelBox& box) {
-  // Another data set shown: nothing to redraw; its views rebuild from the occupancy when the
-  // replay is shown again.
-  if (replayShown()) document_->notifyVoxelsChanged(box);
 }
 
 void RecordingsDock::onDatasetsChanged() {

@@ -87,7 +87,6 @@ class RecordingsDock : public QWidget {
   std::shared_ptr<const Dataset> findAnatomy(const recording::Recording& rec, const QString& anatomyPath);
   void onRecordingChanged();
   void onTimeChanged(double t);
-  void onVoxelsChanged(const VoxelBox& box);
   void onDatasetsChanged();
   void updateDrill();
   void updateEventColours(double t);

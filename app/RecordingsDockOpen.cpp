@@ -76,6 +76,10 @@ bool RecordingsDock::openRecording(const QString& path, const QString& sessionId
     sourcePath_ = path;
     onRecordingChanged();
     document_->addDataset(model_->dataset());
+    // From now on the replay carves through the Document, which tells the views.
+    model_->setOccupancyWriter([doc = document_, dataset = model_->dataset()](const auto& edit) {
+      doc->editOccupancy(dataset, edit);
+    });
     attached_ = true;
     updateDrill();
   } catch (const std::exception& e) {

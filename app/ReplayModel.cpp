@@ -84,6 +84,7 @@ void ReplayModel::setRecording(recording::Recording rec, std::shared_ptr<const D
   dataset->name = anatomy->name + " (replay " + rec.meta.sessionId + ")";
 
   pause();
+  writer_ = nullptr;
   recording_ = std::move(rec);
   carver_ = std::move(carver);
   dataset_ = dataset;
@@ -113,6 +114,7 @@ void ReplayModel::load(const std::string& path, const std::string& sessionId, co
 
 void ReplayModel::clear() {
   pause();
+  writer_ = nullptr;
   recording_ = {};
   carver_ = {};
   dataset_.reset();
@@ -127,8 +129,19 @@ void ReplayModel::setTime(double t) {
   t = std::clamp(std::isfinite(t) ? t : 0.0, 0.0, duration_);
   if (t == time_) return;
   time_ = t;
-  const VoxelBox box = carver_.seekTime(t, occupancy_->data<uint8_t>());
-  if (!box.empty() && dataset_->occupancy == occupancy_) emit voxelsChanged(box);
+  VoxelBox box;
+  auto carve = [&](Volume& occupancy) {
+    box = carver_.seekTime(t, occupancy.data<uint8_t>());
+    return box;
+  };
+  // A drilling session started on the replay replaced the data set's occupancy: the replay then
+  // carves only its own volume, which nobody shows.
+  const bool shown = dataset_->occupancy == occupancy_;
+  if (shown && writer_)
+    writer_(carve);
+  else
+    carve(*occupancy_);
+  if (!box.empty() && shown) emit voxelsChanged(box);
   emit timeChanged(time_);
 }
 

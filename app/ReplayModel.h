@@ -2,11 +2,13 @@
 // One recorded session being replayed, without widgets (tests drive it headless): the recording,
 // a copy of its anatomy whose occupancy is carved to the current time, the play/pause state and
 // speed, and what happened at a time (drill pose, burr, force, warnings, events). The Recordings
-// dock shows it; Document and View3DWidget are the dock's business.
+// dock shows it; Document and View3DWidget are the dock's business: once the dock adds dataset()
+// to the Document, it hands the model a writer and every carving step goes through the Document.
 #include <QElapsedTimer>
 #include <QObject>
 #include <QPointF>
 #include <QTimer>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -35,6 +37,12 @@ class ReplayModel : public QObject {
   // Throws std::runtime_error naming the path and what is wrong.
   void load(const std::string& path, const std::string& sessionId = {}, const std::string& anatomyPath = {});
   void clear();
+
+  // Runs a carving step on dataset()'s occupancy (Document::editOccupancy, which tells the views);
+  // the edit returns the box it wrote. Without one (headless, before the dock adds the data set)
+  // the model writes the occupancy itself. setRecording and clear drop it: it is per data set.
+  using OccupancyWriter = std::function<void(const std::function<VoxelBox(Volume&)>& edit)>;
+  void setOccupancyWriter(OccupancyWriter writer) { writer_ = std::move(writer); }
 
   bool hasRecording() const { return dataset_ != nullptr; }
   const recording::Recording& recording() const { return recording_; }
@@ -91,6 +99,7 @@ class ReplayModel : public QObject {
   // The volume the carver writes: dataset_'s occupancy unless someone replaced that (a drilling
   // session started on the replay), which the replay then leaves alone.
   std::shared_ptr<Volume> occupancy_;
+  OccupancyWriter writer_;
   ReplayCarver carver_;
   double duration_ = 0.0;
   double time_ = 0.0;

@@ -1,6 +1,7 @@
 // The recording benchmarks' input: 20 s of the real simulation, captured once, replayed into
 // the recorder's channel tick by tick.
 #include "RecordBench.h"
+#include "engine/DrillEngine.h"
 #include "sim/DrillFixtures.h"
 
 namespace fivrs::bench::record {
@@ -45,12 +46,16 @@ const Capture& capture() {
     out.seconds = 20.0;
     const auto block = boneBlock();
     out.meta = recording::RecordingMetadata::fromDataset(*block, std::string(64, '0'), "bench");
-    sim::DrillSimulation simulation(*block);
-    simulation.setBurr({4.0, sim::BurrType::Cutting});
+    // The engine every front starts, stepped here tick by tick on this thread (not its haptic
+    // loop) so that each tick's removals and events are attributed to it exactly.
+    std::string error;
+    auto engine = engine::DrillEngine::create(block, {}, &error);
+    if (!engine) throw std::runtime_error("bench anatomy: " + error);
+    engine->setBurr({4.0, sim::BurrType::Cutting});
     sim::ChannelOptions co;
     co.occupancy = false;
-    auto channel = std::make_shared<sim::SimulationChannel>(co);
-    simulation.subscribe(channel);
+    const auto channel = engine->addChannel(co);
+    sim::DrillSimulation& simulation = engine->simulation();
     std::mt19937 rng(11);
     const int ticks = static_cast<int>(std::lround(out.seconds * 1000.0));
     auto take = [&] {

@@ -14,11 +14,13 @@
 //   record_size_ratio_vs_gzip6_cameras: the same with the 10 Hz camera frames on both sides.
 //   record_replay_load_s_20min: readRecording() of a 20-minute session.
 //
-// Where the data comes from: 20 s of the real simulation (DrillSimulation, 4 mm cutting burr
-// stroking over a 20 mm bone block at 0.1 mm voxels, with device-like jitter on the goal) is run
-// once and captured from a SimulationChannel; the live runs replay it tick by tick into the
-// recorder's channel in real time, the 20-minute session repeats it 60 times (time, tick and
-// event_index shifted), faster than real time.
+// Where the data comes from: 20 s of the real simulation (the DrillEngine every front starts,
+// 4 mm cutting burr stroking over a 20 mm bone block at 0.1 mm voxels, with device-like jitter on
+// the goal) is run once and captured from one of its channels; the live runs replay it tick by
+// tick into the recorder's channel in real time, the 20-minute session repeats it 60 times (time,
+// tick and event_index shifted), faster than real time. The recorder is driven alone, on a
+// channel of its own, on purpose: what is measured is the recorder's cost at a known input rate,
+// not the simulation's (fivrs-bench's drill figures measure that).
 //
 // How the recorder's CPU is measured: its thread names itself "fivrs-recorder"; its CPU time is
 // read from /proc/self/task/<tid>/schedstat (nanoseconds on the CPU) just before stop(); what

@@ -167,6 +167,29 @@ class TestReplayModel : public QObject {
     QCOMPARE(boxes, 0);
   }
 
+  void carvesThroughTheWriterItIsGiven() {
+    // The Recordings dock hands the model Document::editOccupancy: every step goes through it, on
+    // the data set's own occupancy, and a new recording or clear() drops it.
+    ReplayModel m;
+    m.load(rec_.toStdString());
+    int calls = 0;
+    Volume* edited = nullptr;
+    m.setOccupancyWriter([&](const std::function<VoxelBox(Volume&)>& edit) {
+      ++calls;
+      edited = m.dataset()->occupancy.get();
+      edit(*m.dataset()->occupancy);
+    });
+    m.setTime(2.0);
+    m.setTime(4.5);
+    QCOMPARE(calls, 2);
+    QCOMPARE(edited, m.dataset()->occupancy.get());
+    QVERIFY(occupancyOf(m) == expectedAt(m, *anatomy_, 4.5));
+    m.load(rec_.toStdString());
+    m.setTime(1.0);
+    QCOMPARE(calls, 2);  // the writer belonged to the previous data set
+    QVERIFY(occupancyOf(m) == expectedAt(m, *anatomy_, 1.0));
+  }
+
   void restorationsComeBeforeTheRemovalTheyPrecede() {
     // Voxel 3 removed (#0), given back after 1 removal, removed again (#1); voxel 5 removed (#2)
     // then reset after 3 removals. A restoration with removalsBefore == n precedes removal n.
