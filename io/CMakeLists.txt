@@ -8,6 +8,7 @@ add_subdirectory(adf)
 add_subdirectory(nifti)
 add_subdirectory(dicom)
 add_subdirectory(recording)
+add_subdirectory(pacs)
 
 add_library(fivrs_io STATIC
   DemoTemporalBone.cpp

@@ -9,7 +9,7 @@ PACKAGES=(
   libhdf5-dev libyaml-cpp-dev libpng-dev nlohmann-json3-dev libopenjp2-7-dev zlib1g-dev libdeflate-dev liblz4-dev libbz2-dev hdf5-filter-plugin
   xvfb xauth libgl1-mesa-dri mesa-utils clang libclang-rt-14-dev
   python3 python3-numpy python3-pil python3-h5py
-  dcm2niix
+  dcm2niix dcmtk orthanc libqt6sql6-sqlite
   libzmq3-dev cppzmq-dev libmsgpack-cxx-dev python3-zmq python3-msgpack
 )
 if [ "$(id -u)" -ne 0 ]; then SUDO=sudo; else SUDO=; fi

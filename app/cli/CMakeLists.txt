@@ -5,9 +5,10 @@ add_library(fivrs_cli_commands STATIC
   RenderCommand.cpp RenderCommand.h
   DrillCommand.cpp DrillCommand.h
   ReplayCommand.cpp ReplayCommand.h
-  MetricsCommand.cpp MetricsCommand.h)
+  MetricsCommand.cpp MetricsCommand.h
+  PacsCommand.cpp PacsCommand.h)
 fivrs_module_headers(fivrs_cli_commands app/cli)
-target_link_libraries(fivrs_cli_commands PUBLIC fivrs_engine fivrs_io fivrs_sim fivrs_sim_metrics fivrs_io_replay fivrs_vtk
+target_link_libraries(fivrs_cli_commands PUBLIC fivrs_engine fivrs_io fivrs_sim fivrs_sim_metrics fivrs_io_replay fivrs_io_pacs fivrs_vtk
   PRIVATE nlohmann_json::nlohmann_json)
 
 add_executable(fivrs-cli main.cpp)

@@ -13,6 +13,7 @@
 #include "io/InfoJson.h"
 #include "DrillCommand.h"
 #include "MetricsCommand.h"
+#include "PacsCommand.h"
 #include "ReplayCommand.h"
 #include "RenderCommand.h"
 
@@ -28,6 +29,8 @@ constexpr const char* kUsage =
     "  replay REC --out F.seg.nrrd [--anatomy PATH] [--until S]\n"
     "                                      apply a recording's removals to its anatomy\n"
     "  metrics REC [--json | --csv]        skill metrics of a recording\n"
+    "  pacs echo|find|get|store --server AET@HOST:PORT ...\n"
+    "                                      query and retrieve from a PACS (fivrs-cli pacs --help)\n"
     "PATH: a DICOM file or folder, .nrrd/.nhdr, .seg.nrrd, .nii/.nii.gz, an ADF .yaml,\n"
     "      or demo:temporal-bone[?spacing=MM]\n";
 
@@ -100,6 +103,7 @@ int main(int argc, char** argv) {
     if (command == "drill") return runDrill(args);
     if (command == "replay") return runReplay(args);
     if (command == "metrics") return runMetrics(args);
+    if (command == "pacs") return runPacs(args);
     return fail("unknown command '" + command + "'; see fivrs-cli --help");
   } catch (const std::bad_alloc&) {
     return fail("out of memory while running '" + command + "'; close other programs or use a smaller data set");

@@ -221,6 +221,13 @@ bool DicomScanner::collectFiles(const std::string& path, std::vector<std::string
         end;
     for (; !ec && it != end; it.increment(ec)) {
       std::error_code fec;
+      // Hidden folders are not part of the data: a retrieval keeps series still arriving or cut
+      // short there (io/pacs/IncomingFolder.h), version control and OS caches live there.
+      const std::string name = it->path().filename().string();
+      if (it->is_directory(fec) && !name.empty() && name[0] == '.') {
+        it.disable_recursion_pending();
+        continue;
+      }
       if (it->is_regular_file(fec)) files->push_back(it->path().string());
     }
     if (ec) {
