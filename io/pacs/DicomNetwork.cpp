@@ -57,6 +57,9 @@ std::string dimseStatusText(Uint16 status) {
 std::string networkError(const OFCondition& cond, const std::string& step, const PacsServer& server, const LocalAe& local) {
   const std::string where = "PACS " + server.text() + ": " + step + " failed: ";
   const std::string ours = "'" + local.aeTitle + "'";
+  // DCMTK reports a failed name lookup under more than one code; its words are stable.
+  if (std::string(cond.text()).find("unknown host") != std::string::npos)
+    return where + "unknown host '" + server.host + "'; check the server's host name or address";
   if (cond.code() == DULC_TCPINITERROR || cond == DUL_ASSOCIATIONREJECTED) {
     const std::string detail = cond.text();
     if (cond.code() == DULC_TCPINITERROR) {
@@ -79,10 +82,12 @@ std::string networkError(const OFCondition& cond, const std::string& step, const
            " (add it to the server's modalities, with our host and port) or it stopped";
   if (cond == DUL_NETWORKCLOSED || cond == DIMSE_READPDVFAILED || cond.code() == DULC_READTIMEOUT ||
       cond == DIMSE_NODATAAVAILABLE)
-    return where + (cond == DIMSE_NODATAAVAILABLE || cond.code() == DULC_READTIMEOUT
-                        ? "no answer within " + std::to_string(local.timeoutSeconds) + " s"
-                        : std::string("the server closed the connection")) +
-           "; what arrived is kept apart as incomplete";
+    return where +
+           (cond == DIMSE_NODATAAVAILABLE || cond.code() == DULC_READTIMEOUT
+                ? "no answer within " + std::to_string(local.timeoutSeconds) + " s; check that " + server.text() +
+                      " is a DICOM server and that it is running"
+                : std::string("the server closed the connection")) +
+           (step == "get" || step == "move" ? "; what arrived is kept apart as incomplete" : "");
   if (cond == NET_EC_NoAcceptablePresentationContexts)
     return where + "the server accepts none of the services we offered for this (" + std::string(cond.text()) + ")";
   return where + cond.text();
