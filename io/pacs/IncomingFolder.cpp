@@ -53,6 +53,7 @@ IncomingFolder::IncomingFolder(std::string root) : root_(std::move(root)) {}
 
 bool IncomingFolder::write(DcmDataset& dataset, const std::string& transferSyntax, std::string* error) {
   const std::string series = safeName(text(dataset, DCM_SeriesInstanceUID));
+  const std::string study = safeName(text(dataset, DCM_StudyInstanceUID));
   const std::string sop = safeName(text(dataset, DCM_SOPInstanceUID));
   const fs::path folder = fs::path(root_) / ".incoming" / series;
   int serial = 0;
@@ -87,6 +88,7 @@ bool IncomingFolder::write(DcmDataset& dataset, const std::string& transferSynta
   }
   std::lock_guard<std::mutex> lock(mutex_);
   ++received_[series];
+  studyOf_[series] = study;
   return true;
 }
 
@@ -104,9 +106,11 @@ int IncomingFolder::receivedTotal() const {
 
 std::vector<RetrievedSeries> IncomingFolder::finish(const std::map<std::string, int>& expected, bool transferOk) {
   std::map<std::string, int> received;
+  std::map<std::string, std::string> studyOf;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     received.swap(received_);
+    studyOf.swap(studyOf_);
   }
   std::set<std::string> all;
   for (const auto& [s, n] : received) all.insert(s);
@@ -116,14 +120,18 @@ std::vector<RetrievedSeries> IncomingFolder::finish(const std::map<std::string, 
   for (const std::string& uid : all) {
     RetrievedSeries r;
     r.seriesUid = uid;
+    if (const auto st = studyOf.find(uid); st != studyOf.end()) r.studyUid = st->second;
     r.files = received.count(uid) ? received.at(uid) : 0;
     if (const auto e = expected.find(uid); e != expected.end()) r.expected = e->second;
     r.complete = transferOk && r.files > 0 && (r.expected < 0 || r.files >= r.expected);
     if (r.files > 0) {
-      const fs::path to = r.complete ? fs::path(root_) / uid : fs::path(root_) / ".incomplete" / uid;
+      const fs::path to = r.complete ? fs::path(root_) / r.studyUid / uid : fs::path(root_) / ".incomplete" / uid;
       moveFiles(incoming / uid, to);
       r.folder = to.string();
     }
+    // A series now whole leaves no stale part of an earlier, cut-short retrieval behind.
+    std::error_code rec;
+    if (r.complete) fs::remove_all(fs::path(root_) / ".incomplete" / uid, rec);
     out.push_back(r);
   }
   std::error_code ec;

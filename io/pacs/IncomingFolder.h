@@ -2,8 +2,9 @@
 // Where received DICOM objects go, for C-GET (PacsClient) and for C-STORE into our storage SCP
 // (C-MOVE, pushes) alike: each object is written under ROOT/.incoming/<series UID>/ (to a
 // temporary name, then renamed, so a file is either whole or absent), and when the transfer ends
-// each series moves to ROOT/<series UID>/ if all of it arrived, or to ROOT/.incomplete/<series
-// UID>/ if not. The DICOM loader skips folders whose name starts with a dot, so an incomplete
+// each series moves to ROOT/<study UID>/<series UID>/ if all of it arrived, or to
+// ROOT/.incomplete/<series UID>/ if not (folders named by UIDs: the local store's index can be
+// rebuilt from the folders alone). The DICOM loader skips folders whose name starts with a dot, so an incomplete
 // series is never shown as whole, and a series already in ROOT is only ever added to.
 //
 // Threads: write() may be called from any thread (the SCP's); finish() from one.
@@ -42,6 +43,7 @@ class IncomingFolder {
   std::string root_;
   mutable std::mutex mutex_;
   std::map<std::string, int> received_;
+  std::map<std::string, std::string> studyOf_;  // series -> study
   int serial_ = 0;  // temporary names
 };
 

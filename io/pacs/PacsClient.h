@@ -20,7 +20,7 @@ struct RetrieveRequest {
   std::string studyUid;
   std::string seriesUid;  // empty: the whole study
   bool move = false;      // C-MOVE to LocalAe::storagePort instead of C-GET
-  std::string outFolder;  // series arrive in outFolder/<series UID>/
+  std::string outFolder;  // series arrive in outFolder/<study UID>/<series UID>/
   // After each file: files received so far and how many the server listed (-1: unknown). Called
   // on the retrieving thread, or the storage SCP's for a C-MOVE.
   std::function<void(int received, int expected)> progress;

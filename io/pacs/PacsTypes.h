@@ -55,6 +55,7 @@ struct PacsRecord {
 // series is kept apart (RetrieveResult::incompleteFolder) and never shown as whole.
 struct RetrievedSeries {
   std::string seriesUid;
+  std::string studyUid;  // "" for a series expected and never seen
   int files = 0;
   int expected = -1;  // what the server listed; -1: unknown
   bool complete = false;

@@ -157,7 +157,8 @@ class TestPacsClient : public QObject {
       QCOMPARE(r.series[0].seriesUid, seriesUid_);
       QCOMPARE(last, 20);
       QCOMPARE(expected, 20);
-      QCOMPARE(countFiles(request.outFolder + "/" + seriesUid_), 20);
+      QCOMPARE(countFiles(request.outFolder + "/" + studyUid_ + "/" + seriesUid_), 20);
+      QCOMPARE(r.series[0].folder, request.outFolder + "/" + studyUid_ + "/" + seriesUid_);
       QVERIFY(!fs::exists(request.outFolder + "/.incoming"));
       QCOMPARE(voxelHash(request.outFolder), originalHash_);
     }
@@ -282,7 +283,7 @@ class TestPacsClient : public QObject {
       QVERIFY2(kept >= 5 && kept < 20, qPrintable(QString::number(kept)));
       QCOMPARE(r.series[0].files, kept);
       // Never shown as whole: the folder holds no loadable series.
-      QVERIFY(!fs::exists(request.outFolder + "/" + seriesUid_));
+      QVERIFY(!fs::exists(request.outFolder + "/" + studyUid_));
       QVERIFY(!loadDataSource(request.outFolder).ok());
       // Retrieving again from a live server completes the same folder.
       auto alive = startFilled();
@@ -290,6 +291,7 @@ class TestPacsClient : public QObject {
       const RetrieveResult again = PacsClient(alive->server(), ours(alive->ourPort())).retrieve(request);
       QVERIFY2(again.ok, again.error.c_str());
       QCOMPARE(voxelHash(request.outFolder), originalHash_);
+      QVERIFY(!fs::exists(request.outFolder + "/.incomplete/" + seriesUid_));
     }
   }
 
