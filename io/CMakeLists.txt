@@ -9,6 +9,7 @@ add_subdirectory(nifti)
 add_subdirectory(dicom)
 add_subdirectory(recording)
 add_subdirectory(pacs)
+add_subdirectory(store)
 
 add_library(fivrs_io STATIC
   DemoTemporalBone.cpp

@@ -1,0 +1,1 @@
+fivrs_add_test(test_local_dicom_store SOURCES test_local_dicom_store.cpp LIBS fivrs_io_store)
