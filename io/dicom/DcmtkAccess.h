@@ -1,6 +1,7 @@
 #pragma once
 // Small typed accessors over DCMTK items, shared by the header scanner and the enhanced
 // multi-frame reader. Internal to io/dicom (it is the only header here that includes DCMTK).
+#include <cstdlib>
 #include <string>
 
 #include <dcmtk/config/osconfig.h>
@@ -39,9 +40,27 @@ inline bool getNumber(DcmItem& item, const DcmTagKey& tag, unsigned long index, 
   return false;
 }
 
+// The number the text of value 0 spells (IS/DS strings; binary values as DCMTK prints them).
+inline bool numberFromText(DcmItem& item, const DcmTagKey& tag, double* out) {
+  DcmElement* e = nullptr;
+  OFString text;
+  if (item.findAndGetElement(tag, e).bad() || !e || e->getOFString(text, 0).bad()) return false;
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (end == text.c_str()) return false;
+  *out = v;
+  return true;
+}
+
+// Saturates at the int range: a lying header ("NumberOfFrames 99999999999") must neither wrap
+// (DCMTK's 32-bit IS conversion does) nor make the conversion undefined.
 inline int getInt(DcmItem& item, const DcmTagKey& tag, int fallback) {
   double v = 0;
-  return getNumber(item, tag, 0, &v) ? static_cast<int>(v) : fallback;
+  if (!numberFromText(item, tag, &v) && !getNumber(item, tag, 0, &v)) return fallback;
+  if (!(v == v)) return fallback;
+  if (v >= 2147483647.0) return 2147483647;
+  if (v <= -2147483648.0) return -2147483647 - 1;
+  return static_cast<int>(v);
 }
 
 // Reads `n` numbers of one attribute; false unless all n are present and finite.

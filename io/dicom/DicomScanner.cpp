@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -196,6 +197,59 @@ void readPixelDescription(DcmFileFormat& ff, DicomFile* f) {
   }
 }
 
+// How many frames the pixel data of a file holds, from what is really there: native data by its
+// length (never more than the file's own size: a truncated file may declare more), deflated data
+// by deflate's 1032:1 limit on the file, encapsulated data by its fragments (a fragment never
+// holds more than one frame, PS3.5 A.4).
+struct FramesPresent {
+  std::uint64_t complete = 0;
+  bool partial = false;  // and the start of one more (the decoder keeps its rows, `truncated`)
+};
+
+FramesPresent framesPresent(DcmDataset& ds, const DicomFile& f) {
+  DcmElement* pixels = nullptr;
+  if (ds.findAndGetElement(DCM_PixelData, pixels).bad() || !pixels) return {};
+  if (f.encapsulated) {
+    DcmPixelData* px = dynamic_cast<DcmPixelData*>(pixels);
+    DcmPixelSequence* seq = nullptr;
+    if (!px || px->getEncapsulatedRepresentation(static_cast<E_TransferSyntax>(f.transferSyntax), nullptr, seq).bad() ||
+        !seq)
+      return {};
+    return {seq->card() > 0 ? seq->card() - 1 : 0, false};  // item 0 is the basic offset table
+  }
+  std::error_code ec;
+  const std::uintmax_t fileSize = fs::file_size(f.path, ec);
+  std::uint64_t bytes = f.pixelDataLength;
+  if (!ec) {
+    const bool deflated = f.transferSyntax == EXS_DeflatedLittleEndianExplicit;
+    bytes = std::min<std::uint64_t>(bytes, deflated ? static_cast<std::uint64_t>(fileSize) * 1032 : fileSize);
+  }
+  const std::uint64_t frame = f.frameBytes();
+  if (frame == 0) return {};
+  return {bytes / frame, bytes % frame != 0};
+}
+
+// Bounds NumberOfFrames by the frames present, before any per-frame allocation. False with
+// f->error when a multi-frame file does not hold even its first frame: its header is wrong (a
+// single frame cut short is kept; the decoder reports it).
+bool boundFrames(DcmDataset& ds, DicomFile* f) {
+  const FramesPresent p = framesPresent(ds, *f);
+  const std::uint64_t present = p.complete + (p.partial ? 1 : 0);
+  if (present >= static_cast<std::uint64_t>(f->numberOfFrames) || f->numberOfFrames == 1) return true;
+  const std::string frame = std::to_string(f->columns) + "x" + std::to_string(f->rows);
+  const std::string claim = "NumberOfFrames is " + std::to_string(f->numberOfFrames) + " but its ";
+  const std::string holds = f->encapsulated ? "encapsulated pixel data has " + std::to_string(p.complete) + " fragment(s)"
+                                            : "pixel data holds " + std::to_string(p.complete) + " " + frame +
+                                                  " frame(s)" + (p.partial ? " and part of one more" : "");
+  if (p.complete == 0) {
+    f->error = claim + holds + ", not even the first frame; the header is wrong or the file is truncated";
+    return false;
+  }
+  f->framesProblem = fs::path(f->path).filename().string() + ": " + claim + holds + "; only those are loaded";
+  f->numberOfFrames = static_cast<int>(present);
+  return true;
+}
+
 }  // namespace
 
 bool DicomScanner::sniff(const std::string& path) {
@@ -324,10 +378,12 @@ DicomFile DicomScanner::readHeader(const std::string& path, bool keepDataset) {
                 std::to_string(f.bitsStored) + ", HighBit " + std::to_string(f.highBit) + ")";
       return f;
     }
+    const int claimedFrames = f.numberOfFrames;
+    if (!boundFrames(ds, &f)) return f;
     f.enhanced = EnhancedMultiframe::isEnhanced(ds);
     if (f.enhanced) {
       std::string why;
-      if (!EnhancedMultiframe::readFrames(ds, &f, &why)) {
+      if (!EnhancedMultiframe::readFrames(ds, claimedFrames, &f, &why)) {
         f.error = "enhanced multi-frame functional groups are unreadable: " + why;
         return f;
       }

@@ -59,7 +59,12 @@ struct DicomFile {
   int rows = 0, columns = 0, samplesPerPixel = 1, bitsAllocated = 0, bitsStored = 0,
       highBit = 0, pixelRepresentation = 0, planarConfiguration = 0;
   std::string photometric;
+  // Frames this file provides: NumberOfFrames, bounded by the frames its pixel data can hold
+  // (DicomScanner::readHeader), so nothing is ever allocated for frames that are not there.
   int numberOfFrames = 1;
+  // Not empty: NumberOfFrames claimed more frames than the pixel data holds (what and how many
+  // were kept); the grouper turns it into a `truncated` warning of the volume.
+  std::string framesProblem;
   bool enhanced = false;  // geometry came from functional groups
   // Classic multi-frame stacks (NM, some US) give one position for the first frame and a
   // slice spacing instead of per-frame positions.

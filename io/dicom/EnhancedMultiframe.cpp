@@ -52,7 +52,7 @@ bool EnhancedMultiframe::isEnhanced(DcmItem& dataset) {
          dataset.tagExists(DCM_SharedFunctionalGroupsSequence);
 }
 
-bool EnhancedMultiframe::readFrames(DcmItem& dataset, DicomFile* file, std::string* why) {
+bool EnhancedMultiframe::readFrames(DcmItem& dataset, int claimedFrames, DicomFile* file, std::string* why) {
   // Top-level values first: some writers put rescale or spacing there as well.
   DicomFrame base;
   base.hasPixelSpacing = getNumbers(dataset, DCM_PixelSpacing, &base.pixelSpacing);
@@ -65,9 +65,9 @@ bool EnhancedMultiframe::readFrames(DcmItem& dataset, DicomFile* file, std::stri
   DcmSequenceOfItems* perFrame = nullptr;
   dataset.findAndGetSequence(DCM_PerFrameFunctionalGroupsSequence, perFrame);
   const unsigned long items = perFrame ? perFrame->card() : 0;
-  if (perFrame && items != static_cast<unsigned long>(file->numberOfFrames)) {
+  if (perFrame && items != static_cast<unsigned long>(claimedFrames)) {
     *why = "PerFrameFunctionalGroupsSequence has " + std::to_string(items) +
-           " items but NumberOfFrames is " + std::to_string(file->numberOfFrames);
+           " items but NumberOfFrames is " + std::to_string(claimedFrames);
     return false;
   }
   file->frames.assign(static_cast<std::size_t>(file->numberOfFrames), base);

@@ -16,12 +16,13 @@ class EnhancedMultiframe {
   // Whether the data set describes its frames with functional groups.
   static bool isEnhanced(DcmItem& dataset);
 
-  // Fills file->frames, one entry per frame (file->numberOfFrames must be set). Reads
+  // Fills file->frames, one entry per frame present (file->numberOfFrames, already bounded by
+  // the pixel data); the per-frame groups must match `claimedFrames` (NumberOfFrames). Reads
   // PlanePositionSequence, PlaneOrientationSequence, PixelMeasuresSequence,
   // PixelValueTransformationSequence, FrameContentSequence (stack, in-stack position, temporal
   // index) and MREchoSequence. Returns false with *why when the groups contradict the frame
   // count.
-  static bool readFrames(DcmItem& dataset, DicomFile* file, std::string* why);
+  static bool readFrames(DcmItem& dataset, int claimedFrames, DicomFile* file, std::string* why);
 };
 
 }  // namespace fivrs::dicom

@@ -58,10 +58,15 @@ class FrameSource {
       ff_ = std::make_shared<DcmFileFormat>();
       c = ff_->loadFile(file_.path.c_str(), EXS_Unknown, EGL_noChange, 4096, ERM_autoDetect);
     }
-    if (ff_->getDataset()->findAndGetElement(DCM_PixelData, pixels_).bad() || !pixels_) {
+    DcmDataset& ds = *ff_->getDataset();
+    if (ds.findAndGetElement(DCM_PixelData, pixels_).bad() || !pixels_) {
       *why = std::string("cannot read its pixel data (") + c.text() + ")";
       return false;
     }
+    // DCMTK's codecs find a frame's fragments from NumberOfFrames: give them the count the
+    // scanner bounded by the fragments present (DicomFile::numberOfFrames), not the claim.
+    if (file_.encapsulated && !file_.framesProblem.empty())
+      ds.putAndInsertString(DCM_NumberOfFrames, std::to_string(file_.numberOfFrames).c_str());
     return isJpeg2000(file_) ? openJpeg2000(why) : true;
   }
 

@@ -119,6 +119,22 @@ struct SeriesIssues {
   std::string unsupportedWhy, colourWhy;
 };
 
+// Files whose NumberOfFrames claimed more frames than their pixel data holds (DicomScanner
+// loaded only those): one `truncated` warning naming them.
+void addFramesProblems(const std::vector<DicomFile>& files, FrameGroup* g) {
+  std::set<int> seen;
+  std::string list;
+  int n = 0;
+  for (const FrameRef& r : g->frames) {
+    const DicomFile& f = files[static_cast<std::size_t>(r.file)];
+    if (f.framesProblem.empty() || !seen.insert(r.file).second) continue;
+    if (++n <= 3) list += (n > 1 ? "; " : "") + f.framesProblem;
+  }
+  if (n == 0) return;
+  g->warnings.push_back({"truncated", std::to_string(n) + " file(s) claim more frames than their pixel data "
+                                                          "holds: " + list + (n > 3 ? "; ..." : "")});
+}
+
 }  // namespace
 
 Grouping SeriesGrouper::group(const std::vector<DicomFile>& files) {
@@ -262,6 +278,7 @@ Grouping SeriesGrouper::group(const std::vector<DicomFile>& files) {
       if (is.colour > 0)
         g.warnings.push_back({"mixed-series", std::to_string(is.colour) +
                                                   " colour image(s) of this series were left out"});
+      addFramesProblems(files, &g);
       const DicomFile& first = files[static_cast<std::size_t>(g.frames.front().file)];
       sorted.emplace_back(seriesNumberOf(first), std::move(g));
     }

@@ -7,6 +7,7 @@
 #include <dcmtk/dcmdata/dcddirif.h>
 #include <dcmtk/dcmdata/dcdeftag.h>
 #include <dcmtk/dcmdata/dcfilefo.h>
+#include <dcmtk/dcmdata/dcrleerg.h>
 #include <dcmtk/dcmdata/dcuid.h>
 #include <dcmtk/dcmdata/dcxfer.h>
 
@@ -111,6 +112,13 @@ bool writeImage(const SynthImage& img, const std::string& path, int transferSynt
   putImagePixelModule(ds, img);
   putPixels(ds, img);
   const auto xfer = static_cast<E_TransferSyntax>(transferSyntax);
+  if (xfer == EXS_RLELossless) {
+    static const bool registered = (DcmRLEEncoderRegistration::registerCodecs(), true);
+    (void)registered;
+    const OFCondition e = ds.chooseRepresentation(xfer, nullptr);
+    if (e.bad()) return fail(error, "RLE-encoding " + path, e);
+  }
+  if (!img.claimedFrames.empty()) ds.putAndInsertString(DCM_NumberOfFrames, img.claimedFrames.c_str());
   const OFCondition c = ff.saveFile(path.c_str(), xfer, EET_ExplicitLength, EGL_recalcGL, EPD_noChange, 0, 0,
                                     datasetOnly ? EWM_dataset : EWM_createNewMeta);
   return c.good() || fail(error, "saving " + path, c);

@@ -38,9 +38,13 @@ struct SynthImage {
   };
   bool pixelData = true;
   long pixelCount = -1;  // >= 0: write only this many samples (truncated pixel data)
+  // Not empty: NumberOfFrames as written (a lying header), after the pixels of `frames` frames
+  // were encoded (an encapsulated transfer syntax then holds one fragment per real frame).
+  std::string claimedFrames;
 };
 
-// Transfer syntax by DCMTK's E_TransferSyntax value; datasetOnly drops preamble and meta header.
+// Transfer syntax by DCMTK's E_TransferSyntax value (RLE Lossless is encoded with DCMTK's RLE
+// codec); datasetOnly drops preamble and meta header.
 bool writeImage(const SynthImage& img, const std::string& path, int transferSyntax,
                 bool datasetOnly = false, std::string* error = nullptr);
 bool writeImage(const SynthImage& img, const std::string& path, std::string* error = nullptr);

@@ -1,7 +1,8 @@
 #pragma once
 // Tests of the DICOM reader (io/dicom): real files from shared/data (test_dicom.cpp) and
 // synthetic series written with DCMTK into temporary folders (test_dicom_synthetic.cpp for
-// geometry and grouping, test_dicom_inputs.cpp for encodings and broken inputs).
+// geometry and grouping, test_dicom_inputs.cpp for encodings and broken inputs,
+// test_dicom_frames.cpp for NumberOfFrames against the pixel data present).
 #include <QObject>
 #include <QTemporaryDir>
 
@@ -53,6 +54,14 @@ class TestDicom : public QObject {
   void noPatientDataInDataset();
   void hugeHeaderRefused();
   void garbageNeverCrashes();
+
+  // NumberOfFrames bounded by the pixel data present (test_dicom_frames.cpp)
+  void frameCountBoundedByPixelData_data();
+  void frameCountBoundedByPixelData();
+  void multiFrameLoadsExactly_data();
+  void multiFrameLoadsExactly();
+  void multiFrameWithoutOneFrameRefused();
+  void enhancedClaimsMoreFramesThanData();
 
  private:
   QTemporaryDir tmp_;

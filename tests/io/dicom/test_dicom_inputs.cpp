@@ -228,7 +228,7 @@ void TestDicom::monochrome1Noted() {
 
 void TestDicom::hugeHeaderRefused() {
   // A header that claims 65535 x 65535 x 4000 16-bit samples (32 TB) with 100 samples behind it:
-  // refused before anything is allocated, with a message that names the file.
+  // the header pass refuses it (not even one frame is there), naming the file.
   const std::string d = dir("huge");
   SynthImage img;
   img.rows = img.columns = 65535;
@@ -237,7 +237,16 @@ void TestDicom::hugeHeaderRefused() {
   QVERIFY(test::writeImage(img, d + "/huge.dcm"));
   const LoadResult r = readDicom(d + "/huge.dcm", {});
   QVERIFY2(!r.ok(), describe(r).c_str());
-  QVERIFY2(findRejected(r, "needs") && findRejected(r, "huge.dcm"), describe(r).c_str());
+  QVERIFY2(r.error.find("huge.dcm") != std::string::npos && r.error.find("NumberOfFrames is 4000") != std::string::npos,
+           describe(r).c_str());
+  // 64 single-frame files of that size (550 GB as a volume, 100 samples each): refused by the
+  // memory guard before anything is allocated.
+  img.frames = 1;
+  writeSeries(d, img, axialStack(64, 1.0), EXS_LittleEndianExplicit, "slice");
+  QFile::remove(QString::fromStdString(d + "/huge.dcm"));
+  const LoadResult series = readDicom(d, {});
+  QVERIFY2(!series.ok(), describe(series).c_str());
+  QVERIFY2(findRejected(series, "needs"), describe(series).c_str());
 }
 
 void TestDicom::garbageNeverCrashes() {
