@@ -44,6 +44,7 @@ include(cmake/FivrsModule.cmake)
 # Lowest layer first (ARCHITECTURE.md has the dependency table; CI checks it).
 add_subdirectory(core)
 add_subdirectory(model)
+add_subdirectory(editor)
 add_subdirectory(render)
 add_subdirectory(sim)
 add_subdirectory(io)

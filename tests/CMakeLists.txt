@@ -22,6 +22,7 @@ endfunction()
 
 add_subdirectory(core)
 add_subdirectory(model)
+add_subdirectory(editor)
 add_subdirectory(render)
 add_subdirectory(io)
 add_subdirectory(devices)

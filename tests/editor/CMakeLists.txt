@@ -1,0 +1,5 @@
+# The segment editor's logic (editor/): effects on synthetic shapes with known answers, the
+# masking rule, undo/redo, the worker-thread runner; and fivrs-cli edit end to end on real data.
+fivrs_add_test(test_editor_effects SOURCES EditorFixtures.h test_editor_effects.cpp LIBS fivrs_editor)
+fivrs_add_test(test_editor_morphology SOURCES EditorFixtures.h test_editor_morphology.cpp LIBS fivrs_editor)
+fivrs_add_test(test_editor_history SOURCES EditorFixtures.h test_editor_history.cpp LIBS fivrs_editor)
