@@ -12,6 +12,7 @@
 #include "io/DatasetWriter.h"
 #include "io/InfoJson.h"
 #include "DrillCommand.h"
+#include "EditCommand.h"
 #include "MetricsCommand.h"
 #include "PacsCommand.h"
 #include "ReplayCommand.h"
@@ -29,6 +30,7 @@ constexpr const char* kUsage =
     "  replay REC --out F.seg.nrrd [--anatomy PATH] [--until S]\n"
     "                                      apply a recording's removals to its anatomy\n"
     "  metrics REC [--json | --csv]        skill metrics of a recording\n"
+    "  edit IN --op OP [--op OP ...] --out OUT.seg.nrrd [--segment NAME] [--segmentation S]  segment editor effects\n"
     "  pacs echo|find|get|store --server AET@HOST:PORT ...\n"
     "                                      query and retrieve from a PACS (fivrs-cli pacs --help)\n"
     "PATH: a DICOM file or folder, .nrrd/.nhdr, .seg.nrrd, .nii/.nii.gz, an ADF .yaml,\n"
@@ -103,6 +105,7 @@ int main(int argc, char** argv) {
     if (command == "drill") return runDrill(args);
     if (command == "replay") return runReplay(args);
     if (command == "metrics") return runMetrics(args);
+    if (command == "edit") return runEdit(args);
     if (command == "pacs") return runPacs(args);
     return fail("unknown command '" + command + "'; see fivrs-cli --help");
   } catch (const std::bad_alloc&) {
