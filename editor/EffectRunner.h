@@ -40,7 +40,8 @@ class EffectRunner {
   // Asks the running edit to stop; it then ends as Cancelled, having changed nothing.
   void cancel() { cancel_.store(true); }
   bool running() const { return running_.load(); }
-  // Waits for the edit to end and returns its outcome (the runner is then free again).
+  // Waits for the edit to end and returns its outcome (the runner is then free again); Failed with
+  // an empty error when nothing was started.
   RunOutcome take();
 
  private:

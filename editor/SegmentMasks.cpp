@@ -37,6 +37,31 @@ void writeBox(Volume& layer, const VoxelBox& box, const std::vector<uint8_t>& vo
       for (int i = box.lo[0]; i <= box.hi[0]; ++i) d[g.linearIndex(i, j, k)] = voxels[n++];
 }
 
+// The patch cut down to the box of voxels that differ on its own layer: another segment's layer
+// usually changes in a small part of the edited segment's box.
+LayerPatch tightened(const LayerPatch& p, const Volume& layer) {
+  VoxelBox diff;
+  std::size_t n = 0;
+  for (int k = p.box.lo[2]; k <= p.box.hi[2]; ++k)
+    for (int j = p.box.lo[1]; j <= p.box.hi[1]; ++j)
+      for (int i = p.box.lo[0]; i <= p.box.hi[0]; ++i, ++n)
+        if (p.before[n] != p.after[n]) diff.merge({{i, j, k}, {i, j, k}});
+  if (diff == p.box) return p;
+  LayerPatch out;
+  out.layer = p.layer;
+  out.box = diff;
+  out.after = readBox(layer, diff);
+  out.before.reserve(out.after.size());
+  const auto w = static_cast<std::size_t>(p.box.hi[0] - p.box.lo[0] + 1);
+  const auto h = static_cast<std::size_t>(p.box.hi[1] - p.box.lo[1] + 1);
+  for (int k = diff.lo[2]; k <= diff.hi[2]; ++k)
+    for (int j = diff.lo[1]; j <= diff.hi[1]; ++j)
+      for (int i = diff.lo[0]; i <= diff.hi[0]; ++i)
+        out.before.push_back(p.before[(std::size_t(k - p.box.lo[2]) * h + std::size_t(j - p.box.lo[1])) * w +
+                                      std::size_t(i - p.box.lo[0])]);
+  return out;
+}
+
 }  // namespace
 
 BinaryMask segmentMask(const Segmentation& segmentation, int index) {
@@ -106,7 +131,7 @@ std::vector<LayerPatch> writeSegmentMask(Segmentation& segmentation, int index, 
   std::vector<LayerPatch> out;
   for (auto& p : patches) {
     p.after = readBox(segmentation.layer(p.layer), p.box);
-    if (p.after != p.before) out.push_back(std::move(p));
+    if (p.after != p.before) out.push_back(tightened(p, segmentation.layer(p.layer)));
   }
   return out;
 }

@@ -26,6 +26,7 @@ class TestEditorHistory : public QObject {
   void newLabelsAvoidOrphansAndFullLayers();
   void overwriteAllTakesFromEveryLayer();
   void overwriteNoneTakesOnlyFreeVoxels();
+  void patchesCoverOnlyWhatChangedPerLayer();
   void undoRedoRestoreTheExactBytes();
   void stepsKeepOnlyTheChangedBox();
   void historyHasAMemoryBound();
@@ -203,6 +204,25 @@ void TestEditorHistory::overwriteNoneTakesOnlyFreeVoxels() {
   // The masking also applies to an effect's own result (paint over A keeps A).
   const Vec3 p = g.indexToPhysical({1, 1, 1});
   QVERIFY(!ed.apply(d, std::make_shared<BrushEffect>(BrushMode::Paint, std::vector<Vec3>{p}, 2)));
+}
+
+void TestEditorHistory::patchesCoverOnlyWhatChangedPerLayer() {
+  const ImageGeometry g = grid({10, 10, 10}, {1, 1, 1});
+  auto seg = threeSegments(g);
+  const Segmentation original = *seg;
+  // A (layer 0) takes i in [3, 6]: layer 0 changes there, layer 1 (C) only where j < 5.
+  const auto patches = writeSegmentMask(*seg, 0, block(g, {0, 0, 0}, {6, 9, 9}), OverwriteMode::All);
+  QCOMPARE(patches.size(), std::size_t(2));
+  QCOMPARE(patches[0].layer, 0);
+  QVERIFY(patches[0].box == (VoxelBox{{4, 0, 0}, {6, 9, 9}}));  // i = 3 was A's already
+  QCOMPARE(patches[1].layer, 1);
+  // C loses only the voxels A newly takes (i 4..6, j < 5); where they already overlapped, at
+  // i = 2, 3, nothing changes.
+  QVERIFY(patches[1].box == (VoxelBox{{4, 0, 0}, {6, 4, 9}}));
+  QCOMPARE(patches[1].before.size(), patches[1].box.voxelCount());
+  // Undoing the patches restores the original bytes on both layers.
+  for (auto p = patches.rbegin(); p != patches.rend(); ++p) applyPatch(*seg, *p, false);
+  for (int l = 0; l < 2; ++l) QVERIFY(seg->layer(l).bytes() == original.layer(l).bytes());
 }
 
 void TestEditorHistory::undoRedoRestoreTheExactBytes() {
