@@ -77,14 +77,13 @@ std::shared_ptr<const Effect> build(const std::vector<std::string>& p, std::stri
     return std::make_shared<SmoothingEffect>(m, a);
   }
   if (op == "logical") {
-    const auto& q = p;
-    if (q.size() != 3 || q[2].empty()) return refuse(why, "logical takes logical:add|subtract|intersect:OTHER");
+    if (p.size() != 3 || p[2].empty()) return refuse(why, "logical takes logical:add|subtract|intersect:OTHER");
     LogicalOperation o;
-    if (q[1] == "add") o = LogicalOperation::Add;
-    else if (q[1] == "subtract") o = LogicalOperation::Subtract;
-    else if (q[1] == "intersect") o = LogicalOperation::Intersect;
-    else return refuse(why, "logical operation '" + q[1] + "' is not add, subtract or intersect");
-    return std::make_shared<LogicalEffect>(o, q[2]);
+    if (p[1] == "add") o = LogicalOperation::Add;
+    else if (p[1] == "subtract") o = LogicalOperation::Subtract;
+    else if (p[1] == "intersect") o = LogicalOperation::Intersect;
+    else return refuse(why, "logical operation '" + p[1] + "' is not add, subtract or intersect");
+    return std::make_shared<LogicalEffect>(o, p[2]);
   }
   if (op == "fill-between-slices") {
     if (p.size() != 1) return refuse(why, "fill-between-slices takes no parameters");

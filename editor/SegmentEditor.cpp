@@ -159,8 +159,7 @@ bool SegmentEditor::commit(const PreparedEdit& edit, const EffectResult& result)
   EditStep step;
   step.label = edit.label;
   step.tableBefore = table();
-  auto patches = writeSegmentMask(*segmentation_, index, result.segment, overwrite_);
-  step.patches = std::move(patches);
+  step.patches = writeSegmentMask(*segmentation_, index, result.segment, overwrite_);
   const Segment edited = segmentation_->segments()[static_cast<std::size_t>(index)];
   for (std::size_t n = 0; n < result.newSegments.size(); ++n) {
     const int added = addSegmentTo(step, edited.name + " " + std::to_string(n + 2), std::nullopt);

@@ -12,7 +12,16 @@
 
 const char* const kEditUsage =
     "  edit IN --op OP [--op OP ...] --out OUT.seg.nrrd [--segment NAME] [--segmentation S.seg.nrrd]\n"
-    "                                      segment editor effects, in order, on segment NAME\n";
+    "      the segment editor's effects, in order, on segment NAME (created if absent; default: a new\n"
+    "      one), on IN's segmentation or S (on IN's grid) or a new one; other segments lose the voxels\n"
+    "      it takes (3D Slicer's \"overwrite all\"). OP:\n"
+    "        threshold:LO:HI                   IN's voxels in [LO, HI] (HU for CT; bone 226:3071)\n"
+    "        islands:keep-largest              the largest face-connected island\n"
+    "        islands:min-mm3:V                 islands of V mm3 or more\n"
+    "        margin:MM                         grow by MM mm (negative shrinks)\n"
+    "        smooth:median|opening|closing:MM  kernel of MM mm\n"
+    "        logical:add|subtract|intersect:OTHER   with segment OTHER (a name or an id)\n"
+    "        fill-between-slices               fill the empty slices between drawn ones\n";
 
 using fivrs::cli::fail;
 namespace ed = fivrs::editor;
@@ -87,6 +96,10 @@ std::string segmentNames(const fivrs::Segmentation& s) {
 }  // namespace
 
 int runEdit(const std::vector<std::string>& args) {
+  if (args.size() == 1 && (args[0] == "--help" || args[0] == "-h")) {
+    std::cout << "usage: fivrs-cli\n" << kEditUsage;
+    return 0;
+  }
   EditArgs a;
   if (const int rc = parse(args, &a)) return rc;
   // Every --op is checked before anything is loaded or computed.

@@ -233,6 +233,19 @@ void TestCliEdit::editOnTopOfSlicersSegmentation() {
   const int ribIndex = indexOf(*ribs->segmentation, "ribs");
   const auto ribCounts = ribs->segmentation->voxelCounts();
   QVERIFY(ribCounts[ribIndex] < countsBefore[ribIndex]);
+
+  // Every other spelling runs end to end; removing islands under 1e6 mm3 leaves no rib.
+  const Run r3 = cli(args({"edit", kCt, "--segmentation", kSlicerSeg, "--segment", "ribs", "--op", "fill-between-slices",
+                           "--op", "smooth:median:7", "--op", "smooth:opening:3", "--op", "logical:intersect:ribs",
+                           "--op", "islands:min-mm3:1000000", "--out", out2}));
+  QVERIFY2(r3.code == 0, r3.err.c_str());
+  QVERIFY2(r3.err.find("warning: segment 'ribs' is empty") != std::string::npos, r3.err.c_str());
+  const auto none = load(out2);
+  QVERIFY(none && none->segmentation);
+  QCOMPARE(none->segmentation->voxelCounts()[ribIndex], std::size_t(0));
+  const Run help = cli(args({"edit", "--help"}));
+  QCOMPARE(help.code, 0);
+  QVERIFY(help.out.find("fill-between-slices") != std::string::npos);
 }
 
 void TestCliEdit::refusals() {
