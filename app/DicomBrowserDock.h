@@ -30,6 +30,8 @@ class DicomBrowserDock : public QWidget {
   // Scans PATH in the background; listingReady() fires when the tree is filled.
   void scan(const QString& path);
   bool busy() const { return busy_; }
+  // The folder or file scanned last.
+  const QString& scannedPath() const { return path_; }
   const std::vector<DicomSeriesInfo>& series() const { return series_; }
   QTreeView* tree() const { return tree_; }
   // Loads the selected series (or the series with this UID) into the document, in the background.

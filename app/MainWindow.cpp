@@ -16,6 +16,8 @@
 #include "BackgroundLoader.h"
 #include "DicomBrowserDock.h"
 #include "RecordingsDock.h"
+#include "app/pacs/PacsModel.h"
+#include "app/pacs/PacsPanel.h"
 #include "devices/KeyboardMouseDevice.h"
 #include "model/Document.h"
 #include "core/SegmentationResampler.h"
@@ -81,9 +83,21 @@ void MainWindow::buildDocks() {
   segments_ = new SegmentsPanel(document_.get(), this);
   data_ = new DataPanel(document_.get(), this);
   dicom_ = new DicomBrowserDock(document_.get(), this);
+  {
+    QSettings settings;
+    pacsModel_ = new PacsModel(PacsSettings::load(settings), this);
+  }
+  pacs_ = new PacsPanel(pacsModel_, this);
   connect(dicom_, &DicomBrowserDock::seriesLoaded, this, [this](const QString&, bool ok, const QString& message) {
     if (ok) statusBar()->showMessage(message, 10000);
     else QMessageBox::warning(this, tr("DICOM"), message);
+    // Every study imported from files is listed in the local store too, where it is.
+    if (ok) pacsModel_->recordImport(dicom_->scannedPath());
+  });
+  connect(pacs_, &PacsPanel::openSeriesRequested, this, &MainWindow::openPathInBackground);
+  connect(pacs_, &PacsPanel::openStudyRequested, this, [this](const QString& folder) {
+    dicom_->scan(folder);
+    if (QDockWidget* d = dock("dock-dicom")) d->raise();
   });
   connect(data_, &DataPanel::openRequested, this, &MainWindow::openWithDialog);
 
@@ -94,6 +108,7 @@ void MainWindow::buildDocks() {
   QDockWidget* dSeg = makeDock(this, tr("Segments"), "dock-segments", segments_);
   QDockWidget* dData = makeDock(this, tr("Data"), "dock-data", data_);
   QDockWidget* dDicom = makeDock(this, tr("DICOM browser"), "dock-dicom", dicom_);
+  QDockWidget* dPacs = makeDock(this, tr("PACS"), "dock-pacs", pacs_);
   QDockWidget* dRender = makeDock(this, tr("Rendering"), "dock-rendering", new RenderingPanel(view3D_, this));
   const DrillingPanels drilling = buildDrilling();
   QDockWidget* dDrill = makeDock(this, tr("Drill"), "dock-drill", drilling.drill);
@@ -108,6 +123,7 @@ void MainWindow::buildDocks() {
   addDockWidget(Qt::LeftDockWidgetArea, dSeg);
   splitDockWidget(dData, dSeg, Qt::Vertical);
   tabifyDockWidget(dData, dDicom);
+  tabifyDockWidget(dData, dPacs);
   dData->raise();
   addDockWidget(Qt::LeftDockWidgetArea, dRender);
   tabifyDockWidget(dSeg, dRender);

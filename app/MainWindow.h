@@ -24,6 +24,8 @@ class DrillDevices;
 class DrillSession;
 class DrillSoundPlayer;
 class MetricsDock;
+class PacsModel;
+class PacsPanel;
 class RecordingsDock;
 struct LoadResult;
 namespace devices {
@@ -41,6 +43,7 @@ class MainWindow : public QMainWindow {
   SliceView* sliceView(SliceOrientation o) const { return slices_[static_cast<int>(o)]; }
   SegmentsPanel* segmentsPanel() const { return segments_; }
   DicomBrowserDock* dicomBrowser() const { return dicom_; }
+  PacsPanel* pacsPanel() const { return pacs_; }
   DrillSession* drillSession() const { return drillSession_; }
   RecordingsDock* recordingsDock() const { return recordings_; }
   QDockWidget* dock(const QString& objectName) const;
@@ -102,6 +105,8 @@ class MainWindow : public QMainWindow {
   SegmentsPanel* segments_ = nullptr;
   DataPanel* data_ = nullptr;
   DicomBrowserDock* dicom_ = nullptr;
+  PacsModel* pacsModel_ = nullptr;
+  PacsPanel* pacs_ = nullptr;
   DrillSession* drillSession_ = nullptr;
   DrillSoundPlayer* sound_ = nullptr;
   MetricsDock* metrics_ = nullptr;

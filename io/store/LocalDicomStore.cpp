@@ -169,8 +169,14 @@ bool LocalDicomStore::addSeries(const std::string& folder, bool complete, const 
 }
 
 bool LocalDicomStore::addFolder(const std::string& folder, const std::string& source, std::string* error) {
+  const std::vector<StoredSeries> found = scanFolder(folder, source, error);
+  return !found.empty() && add(found, error);
+}
+
+std::vector<StoredSeries> LocalDicomStore::scanFolder(const std::string& folder, const std::string& source,
+                                                      std::string* error) {
   std::vector<std::string> files;
-  if (!dicom::DicomScanner::collectFiles(folder, &files, error)) return false;
+  if (!dicom::DicomScanner::collectFiles(folder, &files, error)) return {};
   std::map<std::string, std::pair<StoredSeries, std::vector<fs::path>>> bySeries;
   for (const dicom::DicomFile& h : dicom::DicomScanner::readHeaders(files, 2)) {
     if (!h.error.empty() || h.seriesUid.empty()) continue;
@@ -180,8 +186,9 @@ bool LocalDicomStore::addFolder(const std::string& folder, const std::string& so
   }
   if (bySeries.empty()) {
     *error = "'" + folder + "' holds no DICOM series";
-    return false;
+    return {};
   }
+  std::vector<StoredSeries> out;
   for (auto& [uid, entry] : bySeries) {
     StoredSeries st = entry.first;
     st.files = static_cast<int>(entry.second.size());
@@ -190,10 +197,27 @@ bool LocalDicomStore::addFolder(const std::string& folder, const std::string& so
     st.source = source;
     st.addedMs = QDateTime::currentMSecsSinceEpoch();
     st.owned = false;  // imported files stay the user's
-    if (!upsert(st, error)) return false;
+    out.push_back(std::move(st));
+  }
+  return out;
+}
+
+bool LocalDicomStore::add(const std::vector<StoredSeries>& series, std::string* error) {
+  QSqlDatabase db = QSqlDatabase::database(q(connection_));
+  db.transaction();
+  for (const StoredSeries& st : series)
+    if (!upsert(st, error)) {
+      db.rollback();
+      return false;
+    }
+  if (!db.commit()) {
+    *error = "cannot update the store's index: " + db.lastError().text().toStdString();
+    return false;
   }
   return true;
 }
+
+bool LocalDicomStore::contains(const std::string& path) const { return inside(path, root_); }
 
 std::vector<StoredSeries> LocalDicomStore::series() const {
   std::vector<StoredSeries> out;

@@ -44,6 +44,12 @@ class LocalDicomStore {
   bool addSeries(const std::string& folder, bool complete, const std::string& source, std::string* error);
   // Series of a folder tree (an import): each series under FOLDER, by its files' headers.
   bool addFolder(const std::string& folder, const std::string& source, std::string* error);
+  // addFolder in two steps, so a window reads the headers on a worker thread: scanFolder
+  // touches no index (any thread), add() writes what it found (the store's thread).
+  static std::vector<StoredSeries> scanFolder(const std::string& folder, const std::string& source, std::string* error);
+  bool add(const std::vector<StoredSeries>& series, std::string* error);
+  // True for a path inside ROOT (its series are the store's own, never re-listed as imports).
+  bool contains(const std::string& path) const;
 
   // Every series, newest study date first, then patient, study and series.
   std::vector<StoredSeries> series() const;

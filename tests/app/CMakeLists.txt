@@ -31,3 +31,7 @@ add_dependencies(test_session_outputs fivrs-session)
 # and not a machine saturated by other render tests.
 set_tests_properties(test_session_supervisor test_session_dock test_session_eyetracking test_session_outputs
                      PROPERTIES RUN_SERIAL TRUE)
+# The PACS dock against a real Orthanc (tests/support/OrthancServer.h), under Xvfb.
+find_package(Qt6 6.4 REQUIRED COMPONENTS Network)
+fivrs_add_test(test_pacs_panel SOURCES pacs/test_pacs_panel.cpp LIBS fivrs_pacs_ui fivrs_io Qt6::Network GUI)
+set_tests_properties(test_pacs_panel PROPERTIES RUN_SERIAL TRUE)

@@ -11,7 +11,7 @@
 
 #include <filesystem>
 
-#include "OrthancServer.h"
+#include "support/OrthancServer.h"
 #include "io/DataSource.h"
 #include "io/Sha256.h"
 #include "io/pacs/IncomingFolder.h"
