@@ -1,6 +1,7 @@
 #include "NrrdCompression.h"
 
 #include <bzlib.h>
+#include <libdeflate.h>
 #include <zlib.h>
 
 #include <algorithm>
@@ -13,6 +14,13 @@ namespace fivrs {
 namespace {
 // zlib and bzip2 count in unsigned int: feed them at most this much per call.
 constexpr std::size_t kMaxStep = 1u << 30;
+
+// A gzip member (1f 8b) or a zlib stream (its header check bits).
+bool gzipOrZlibStart(const std::uint8_t* p, std::size_t n) {
+  if (n < 2) return false;
+  if (p[0] == 0x1f && p[1] == 0x8b) return true;
+  return (p[0] & 0x0f) == 8 && ((p[0] << 8) | p[1]) % 31 == 0;
+}
 }  // namespace
 
 struct StreamInflater::State {
@@ -90,9 +98,27 @@ StreamInflater::Status StreamInflater::run(const std::uint8_t*& in, std::size_t&
 
 bool StreamInflater::looksLikeMemberStart(const std::uint8_t* p, std::size_t n) const {
   if (kind_ == Kind::Bzip2) return n >= 3 && std::memcmp(p, "BZh", 3) == 0;
-  if (n < 2) return false;
-  if (p[0] == 0x1f && p[1] == 0x8b) return true;
-  return (p[0] & 0x0f) == 8 && ((p[0] << 8) | p[1]) % 31 == 0;  // zlib header check bits
+  return gzipOrZlibStart(p, n);
+}
+
+bool inflateWhole(const std::uint8_t* in, std::size_t inLen, std::uint8_t* out, std::size_t outLen) {
+  const std::unique_ptr<libdeflate_decompressor, void (*)(libdeflate_decompressor*)> d(
+      libdeflate_alloc_decompressor(), &libdeflate_free_decompressor);
+  if (!d) return false;
+  std::size_t done = 0;
+  while (gzipOrZlibStart(in, inLen)) {
+    if (done == outLen) return false;  // another member after the declared size: let zlib judge
+    std::size_t consumed = 0, produced = 0;
+    const bool gzip = in[0] == 0x1f && in[1] == 0x8b;
+    const libdeflate_result rc =
+        gzip ? libdeflate_gzip_decompress_ex(d.get(), in, inLen, out + done, outLen - done, &consumed, &produced)
+             : libdeflate_zlib_decompress_ex(d.get(), in, inLen, out + done, outLen - done, &consumed, &produced);
+    if (rc != LIBDEFLATE_SUCCESS || consumed == 0) return false;
+    in += consumed;
+    inLen -= consumed;
+    done += produced;
+  }
+  return done == outLen;
 }
 
 struct GzipFileWriter::State {

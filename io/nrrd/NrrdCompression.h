@@ -1,7 +1,8 @@
 #pragma once
-// Streaming gzip/zlib and bzip2 (de)compression for NRRD payloads: decoders write straight into
-// the caller's buffer and the gzip writer compresses as bytes arrive, so no whole-array copy of
-// compressed or uncompressed data is ever held.
+// gzip/zlib and bzip2 (de)compression for NRRD payloads: decoders write straight into the
+// caller's buffer and the gzip writer compresses as bytes arrive, so no whole-array copy of the
+// uncompressed data is ever held. Streaming through zlib/bzip2, or for gzip payloads that are
+// small next to their decoded size, whole-buffer through libdeflate.
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -36,6 +37,15 @@ class StreamInflater {
   std::unique_ptr<State> state_;
   std::string error_;
 };
+
+// Inflates a whole gzip (or zlib) payload with libdeflate, 2-3x faster than zlib's streaming
+// inflate but only on whole buffers: all input at once, straight into a buffer of exactly the
+// decoded size. Concatenated members (pigz, cat a.gz b.gz) fill the buffer one after the other.
+// True only when the members fill [out, out + outLen) exactly and what follows them starts no
+// further member (other trailing bytes are ignored, as teem does). False on anything else
+// (corrupt, truncated, longer or shorter than outLen): the buffer then holds garbage and the
+// caller decodes again with StreamInflater, whose error says what is wrong.
+bool inflateWhole(const std::uint8_t* in, std::size_t inLen, std::uint8_t* out, std::size_t outLen);
 
 // gzip-compresses into an open file as data arrives (a gzip member, readable by teem, ITK,
 // 3D Slicer, pynrrd and gunzip).

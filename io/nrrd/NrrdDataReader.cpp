@@ -218,6 +218,27 @@ bool NrrdDataReader::readRawPart(const NrrdPayloadPart& part, Output& out, std::
 }
 
 bool NrrdDataReader::readCompressedPart(const NrrdPayloadPart& part, Output& out, std::string* why) {
+  if (info_.encoding == NrrdEncoding::Gzip && info_.byteSkip == 0 && inflateWholePart(part, out)) return true;
+  return streamCompressedPart(part, out, why);
+}
+
+bool NrrdDataReader::inflateWholePart(const NrrdPayloadPart& part, Output& out) {
+  std::uint8_t* dst = out.wholePart();
+  File file;
+  std::string ignored;  // any problem here is found and explained by the streaming decoder
+  if (!dst || part.bytes > std::numeric_limits<std::size_t>::max() || !file.open(part.path, &ignored) ||
+      !file.seek(part.offset) || !skipLines(file, info_.lineSkip, &ignored))
+    return false;
+  const std::uint64_t pos = file.tell();
+  const std::uint64_t avail = file.size > pos ? file.size - pos : 0;
+  if (avail == 0 || avail > part.bytes / nrrdio::kWholeInflateMinRatio) return false;
+  std::vector<std::uint8_t> in(static_cast<std::size_t>(avail));
+  if (std::fread(in.data(), 1, in.size(), file.f.get()) != in.size()) return false;
+  if (!inflateWhole(in.data(), in.size(), dst, static_cast<std::size_t>(part.bytes))) return false;
+  return out.commit(static_cast<std::size_t>(part.bytes));
+}
+
+bool NrrdDataReader::streamCompressedPart(const NrrdPayloadPart& part, Output& out, std::string* why) {
   File file;
   if (!file.open(part.path, why) || !file.seek(part.offset) || !skipLines(file, info_.lineSkip, why)) {
     if (why->empty()) *why = "the data starts past the end of the file; the file is truncated";
@@ -231,7 +252,7 @@ bool NrrdDataReader::readCompressedPart(const NrrdPayloadPart& part, Output& out
   std::vector<std::uint8_t> in(kChunk), scratch(1u << 16);
   const std::uint8_t* inPtr = in.data();
   std::size_t inLen = 0;
-  bool eof = false, first = true;
+  bool eof = false, first = true, ended = false;  // ended: the last member reached its end
   // Positive byte skips count decoded bytes for compressed encodings (teem's rule).
   std::uint64_t discard = info_.byteSkip > 0 ? static_cast<std::uint64_t>(info_.byteSkip) : 0;
   while (true) {
@@ -274,6 +295,7 @@ bool NrrdDataReader::readCompressedPart(const NrrdPayloadPart& part, Output& out
       return false;
     }
     if (st == StreamInflater::Status::End) {
+      ended = true;
       if (inLen == 0 && !eof) {
         inLen = std::fread(in.data(), 1, in.size(), file.f.get());
         inPtr = in.data();
@@ -281,7 +303,10 @@ bool NrrdDataReader::readCompressedPart(const NrrdPayloadPart& part, Output& out
       }
       // Another member (pigz, concatenated gzip) continues the data; other trailing bytes are
       // ignored, as teem does.
-      if (inLen > 0 && inflater.looksLikeMemberStart(inPtr, inLen) && inflater.restart()) continue;
+      if (inLen > 0 && inflater.looksLikeMemberStart(inPtr, inLen) && inflater.restart()) {
+        ended = false;
+        continue;
+      }
       break;
     }
     if (produced == 0 && inBefore == inLen && (inLen > 0 || eof)) {
@@ -297,6 +322,13 @@ bool NrrdDataReader::readCompressedPart(const NrrdPayloadPart& part, Output& out
     *why = "the " + codec + " data in " + label + " ends after " + std::to_string(discard > 0 ? 0 : got) +
            " of the " + std::to_string(part.bytes) + " bytes the header declares (" + describeDeclaredArray(info_) +
            "), the file is truncated or the header is wrong";
+    return false;
+  }
+  // All voxels are there but the stream stops before its end: its checksum is missing, so
+  // nothing says they are right.
+  if (!ended) {
+    *why = "the " + codec + " data in " + label + " stops before the end of its stream (its checksum is missing); "
+           "the file is truncated, re-export it";
     return false;
   }
   return true;

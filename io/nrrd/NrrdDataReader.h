@@ -52,6 +52,10 @@ class NrrdDataReader {
   bool readAll(Output& out, std::string* why);
   bool readRawPart(const NrrdPayloadPart& part, Output& out, std::string* why);
   bool readCompressedPart(const NrrdPayloadPart& part, Output& out, std::string* why);
+  // gzip through libdeflate in one call where the part allows it (see NrrdPayloadIo.h); false
+  // (nothing committed) sends the part to the streaming decoder, which also reports errors.
+  bool inflateWholePart(const NrrdPayloadPart& part, Output& out);
+  bool streamCompressedPart(const NrrdPayloadPart& part, Output& out, std::string* why);
   bool readTextPart(const NrrdPayloadPart& part, Output& out, std::string* why);
 
   NrrdInfo info_;

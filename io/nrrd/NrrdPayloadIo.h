@@ -23,6 +23,10 @@ constexpr std::size_t kMaxWindow = 1u << 28;  // largest single fread/inflate ta
 // deflate cannot expand more than 1032:1 (zlib technical details); a gzip payload declared
 // bigger than that is a lying header, whatever the stream says.
 constexpr std::uint64_t kGzipMaxRatio = 1032;
+// Whole-buffer inflate (libdeflate) holds the compressed part in memory beside the array: only
+// for parts at most this fraction of their decoded size (labelmaps compress 50-500:1; a CT that
+// compresses 3:1 streams through zlib and keeps the load's peak memory at the array's size).
+constexpr std::uint64_t kWholeInflateMinRatio = 8;
 
 struct File {
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> f{nullptr, &std::fclose};
@@ -100,6 +104,9 @@ class NrrdDataReader::Output {
     *len = static_cast<std::size_t>(std::min<std::uint64_t>(staging_.size() - fill_, partBytes_ - done_));
     return staging_.data() + fill_;
   }
+  // The whole of the current part as one buffer, where decoded bytes go straight into the final
+  // array and nothing of the part is written yet; null otherwise (sink, ring, part under way).
+  std::uint8_t* wholePart() { return direct_ && !ring_ && done_ == 0 ? direct_ + written_ : nullptr; }
   bool commit(std::size_t n) {
     done_ += n;
     if (direct_) {

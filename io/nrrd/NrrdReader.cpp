@@ -38,6 +38,10 @@ class ConcurrentPrefault {
     const std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(data) + page - 1) / page * page;
     const std::uintptr_t end = (reinterpret_cast<std::uintptr_t>(data) + size) / page * page;
     if (end <= begin) return;
+    // Transparent huge pages where the system offers them on request (Debian's default,
+    // "madvise"): one fault maps 2 MB instead of 4 KB, and the mapping keeps ahead of libdeflate,
+    // which fills the buffer faster than 4 KB faults can map it. Advice only: ignored elsewhere.
+    ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
     try {
       thread_ = std::thread([begin, end] { ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_POPULATE_WRITE); });
     } catch (const std::system_error&) {

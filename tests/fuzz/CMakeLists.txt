@@ -2,7 +2,7 @@
 # `cmake --preset fuzz`, then scripts/fuzz.sh builds and runs them with corpora from shared/data).
 # The sources under test are compiled into each target with the fuzzer's coverage and
 # AddressSanitizer/UndefinedBehaviorSanitizer instrumentation; fivrs_core (data model) and the
-# system libraries (zlib, yaml-cpp, libpng) are linked uninstrumented.
+# system libraries (zlib, libdeflate, yaml-cpp, libpng) are linked uninstrumented.
 #   build-fuzz/tests/fuzz_segnrrd_metadata -max_len=16384 -rss_limit_mb=2048 CORPUS_DIR
 #   build-fuzz/tests/fuzz_adf_yaml -max_len=16384 -rss_limit_mb=2048 CORPUS_DIR
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES Clang)
@@ -25,11 +25,13 @@ endfunction()
 
 find_package(ZLIB REQUIRED)
 find_package(BZip2 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 file(GLOB fivrs_fuzz_nrrd_sources CONFIGURE_DEPENDS ${FIVRS_SOURCE_DIR}/io/nrrd/*.cpp)
 fivrs_add_fuzzer(fuzz_segnrrd_metadata
   SOURCES fuzz_segnrrd_metadata.cpp ${fivrs_fuzz_nrrd_sources} ${FIVRS_SOURCE_DIR}/io/common/MemoryGuard.cpp
   MODULES fivrs_io_nrrd fivrs_io_common
-  LIBS fivrs_core ZLIB::ZLIB BZip2::BZip2)
+  LIBS fivrs_core ZLIB::ZLIB BZip2::BZip2 PkgConfig::LIBDEFLATE)
 
 find_package(yaml-cpp REQUIRED)
 find_package(PNG REQUIRED)

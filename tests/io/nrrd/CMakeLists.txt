@@ -2,7 +2,7 @@
 find_package(ZLIB REQUIRED)
 fivrs_add_test(test_nrrd
   SOURCES NrrdTest.h test_nrrd_main.cpp test_nrrd_real.cpp test_nrrd_synthetic.cpp test_nrrd_errors.cpp
-          test_nrrd_roundtrip.cpp
+          test_nrrd_roundtrip.cpp test_nrrd_gzip.cpp
   LIBS fivrs_io_nrrd ZLIB::ZLIB)
 
 # libFuzzer target for the header parser and reader, only where the compiler provides libFuzzer.
@@ -16,6 +16,8 @@ if(CMAKE_CXX_COMPILER_ID MATCHES Clang)
     ${CMAKE_BINARY_DIR}/include/fivrs_io_nrrd ${CMAKE_BINARY_DIR}/include/fivrs_io_common)
   target_compile_options(fuzz_nrrd_header PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_options(fuzz_nrrd_header PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_libraries(fuzz_nrrd_header PRIVATE fivrs_core ZLIB::ZLIB BZip2::BZip2)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
+  target_link_libraries(fuzz_nrrd_header PRIVATE fivrs_core ZLIB::ZLIB BZip2::BZip2 PkgConfig::LIBDEFLATE)
   set_target_properties(fuzz_nrrd_header PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 endif()

@@ -42,6 +42,13 @@ class TestNrrd : public QObject {
   void lyingHeadersGiveErrors();
   void memoryCapIsEnforced();
 
+  // test_nrrd_gzip.cpp
+  void wholeInflateDecodesMembers();
+  void gzipPayloadsLoad_data();
+  void gzipPayloadsLoad();
+  void damagedGzipGivesErrors_data();
+  void damagedGzipGivesErrors();
+
   // test_nrrd_roundtrip.cpp
   void plainRoundTrip();
   void ctRoundTrip();
