@@ -33,6 +33,8 @@ struct Register {
 };
 
 double median(std::vector<double> v);
+// ../shared/data/RELATIVE beside the project, or under $FIVRS_SHARED_DATA_DIR; empty if missing.
+QString sharedData(const QString& relative);
 double percentile(std::vector<double> v, double p);
 
 }  // namespace fivrs::bench

@@ -64,11 +64,6 @@ int measureLoadPeak(const char* path) {
   return 0;
 }
 
-namespace {
-
-double msSince(const QElapsedTimer& t) { return t.nsecsElapsed() / 1e6; }
-
-// ---------------------------------------------------------------------------------------------
 // ../shared/data beside the project (the binary is in <project>/<build>/bin), or $FIVRS_SHARED_DATA_DIR.
 QString sharedData(const QString& relative) {
   QStringList roots{qEnvironmentVariable("FIVRS_SHARED_DATA_DIR")};
@@ -78,6 +73,12 @@ QString sharedData(const QString& relative) {
     if (!root.isEmpty() && QFileInfo::exists(root + "/" + relative)) return QDir::cleanPath(root + "/" + relative);
   return {};
 }
+
+namespace {
+
+double msSince(const QElapsedTimer& t) { return t.nsecsElapsed() / 1e6; }
+
+// ---------------------------------------------------------------------------------------------
 
 Figure dicomLoadRatio() {
   Figure f{std::nullopt, "ratio", "lower", ""};

@@ -1,22 +1,16 @@
 // fivrs-cli: the headless front on the same libraries as the workstation (INTERFACES.md).
 // Every failure is one "error: ..." line on stderr and exit code 2.
-#include <algorithm>
-#include <cstdio>
 #include <exception>
 #include <iostream>
+#include <new>
 #include <string>
 #include <vector>
 
 #include "CliFail.h"
-#include "io/DataSource.h"
-#include "io/DatasetWriter.h"
-#include "io/InfoJson.h"
-#include "DrillCommand.h"
+#include "DataCommands.h"
 #include "EditCommand.h"
-#include "MetricsCommand.h"
+#include "HeavyCommands.h"
 #include "PacsCommand.h"
-#include "ReplayCommand.h"
-#include "RenderCommand.h"
 
 namespace {
 
@@ -38,55 +32,6 @@ constexpr const char* kUsage =
 
 using fivrs::cli::fail;
 
-// Splits ARGS into positional paths and the --series option; false with *error on anything else.
-bool parsePathsAndSeries(const std::vector<std::string>& args, const std::string& command,
-                         std::vector<std::string>* paths, fivrs::LoadOptions* options, std::string* error) {
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == "--series") {
-      if (i + 1 >= args.size()) { *error = "--series needs a series instance UID"; return false; }
-      options->seriesUid = args[++i];
-    } else if (!args[i].empty() && args[i][0] == '-' && args[i] != "-") {
-      *error = "unknown option '" + args[i] + "' for " + command + "; see fivrs-cli --help";
-      return false;
-    } else {
-      paths->push_back(args[i]);
-    }
-  }
-  return true;
-}
-
-int runInfo(std::vector<std::string> args) {
-  const auto jsonFlag = std::find(args.begin(), args.end(), "--json");
-  const bool json = jsonFlag != args.end();
-  if (json) args.erase(jsonFlag);
-  std::vector<std::string> paths;
-  fivrs::LoadOptions options;
-  std::string error;
-  if (!parsePathsAndSeries(args, "info", &paths, &options, &error)) return fail(error);
-  if (paths.size() != 1) return fail("info takes one PATH; see fivrs-cli --help");
-  const fivrs::LoadResult result = fivrs::loadDataSource(paths[0], options);
-  if (!result.ok()) return fail(result.error.empty() ? "no volume could be loaded from '" + paths[0] + "'" : result.error);
-  std::cout << (json ? fivrs::infoJson(result) + "\n" : fivrs::infoText(result));
-  return 0;
-}
-
-int runConvert(const std::vector<std::string>& args) {
-  std::vector<std::string> paths;
-  fivrs::LoadOptions options;
-  std::string error;
-  if (!parsePathsAndSeries(args, "convert", &paths, &options, &error)) return fail(error);
-  if (paths.size() != 2) return fail("convert needs IN and OUT; see fivrs-cli --help");
-  const fivrs::LoadResult result = fivrs::loadDataSource(paths[0], options);
-  if (!result.ok()) return fail(result.error.empty() ? "no volume could be loaded from '" + paths[0] + "'" : result.error);
-  if (result.datasets.size() > 1) {
-    std::string ids;
-    for (const auto& d : result.datasets) ids += (ids.empty() ? "" : ", ") + d->id;
-    return fail("'" + paths[0] + "' holds " + std::to_string(result.datasets.size()) + " volumes; pick one with --series (" + ids + ")");
-  }
-  if (!fivrs::writeDataset(*result.datasets.front(), paths[1], &error)) return fail(error);
-  return 0;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -101,10 +46,8 @@ int main(int argc, char** argv) {
     }
     if (command == "info") return runInfo(args);
     if (command == "convert") return runConvert(args);
-    if (command == "render") return runRender(args);
-    if (command == "drill") return runDrill(args);
-    if (command == "replay") return runReplay(args);
-    if (command == "metrics") return runMetrics(args);
+    // render, drill, replay, metrics: loaded on demand (HeavyCommands.h)
+    if (fivrs::cli::isHeavyCommand(command)) return fivrs::cli::runHeavyCommand(command, args);
     if (command == "edit") return runEdit(args);
     if (command == "pacs") return runPacs(args);
     return fail("unknown command '" + command + "'; see fivrs-cli --help");
