@@ -11,6 +11,8 @@ add_subdirectory(recording)
 add_subdirectory(pacs)
 add_subdirectory(store)
 
+# SHA-256 of the voxels (info's data_sha256) through libcrypto: Qt's is 10x slower.
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 add_library(fivrs_io STATIC
   DemoTemporalBone.cpp
   demo/TemporalBoneAnatomy.cpp
@@ -21,7 +23,7 @@ add_library(fivrs_io STATIC
   DatasetWriter.cpp)
 fivrs_module_headers(fivrs_io io SUBFOLDERS demo)
 target_link_libraries(fivrs_io PUBLIC fivrs_core fivrs_io_common fivrs_io_nrrd fivrs_io_dicom fivrs_io_adf fivrs_io_nifti
-  PRIVATE Qt6::Core nlohmann_json::nlohmann_json)
+  PRIVATE Qt6::Core nlohmann_json::nlohmann_json OpenSSL::Crypto)
 
 # Replaying a recording onto its anatomy needs the readers of every format (fivrs_io).
 add_subdirectory(replay)

@@ -6,7 +6,7 @@ PACKAGES=(
   build-essential cmake ninja-build pkg-config git
   qt6-base-dev qt6-multimedia-dev libqt6opengl6-dev qt6-charts-dev
   libvtk9-dev libinsighttoolkit5-dev libdcmtk-dev libglm-dev libhidapi-dev libusb-1.0-0-dev
-  libhdf5-dev libyaml-cpp-dev libpng-dev nlohmann-json3-dev libopenjp2-7-dev zlib1g-dev libdeflate-dev liblz4-dev libbz2-dev hdf5-filter-plugin
+  libhdf5-dev libyaml-cpp-dev libpng-dev nlohmann-json3-dev libopenjp2-7-dev zlib1g-dev libdeflate-dev liblz4-dev libbz2-dev libssl-dev hdf5-filter-plugin
   xvfb xauth libgl1-mesa-dri mesa-utils clang libclang-rt-14-dev
   python3 python3-numpy python3-pil python3-h5py
   dcm2niix dcmtk orthanc libqt6sql6-sqlite
