@@ -28,6 +28,7 @@ SegmentEditor::SegmentEditor(std::shared_ptr<Segmentation> segmentation, std::sh
                              std::size_t historyBytes)
     : segmentation_(std::move(segmentation)), intensity_(std::move(intensity)), history_(historyBytes) {
   if (!segmentation_) throw std::invalid_argument("the segment editor needs a segmentation");
+  // A new segment needs a layer to live on (a Segmentation may be built with none).
   if (segmentation_->layerCount() == 0) segmentation_->addLayer();
   if (intensity_ && !intensity_->geometry().sameGrid(segmentation_->geometry()))
     throw std::invalid_argument("the image and the segmentation are not on the same grid");

@@ -8,10 +8,11 @@
 
 namespace fivrs::editor {
 
-// Named HU ranges for CT. The numbers are the predefined CT thresholds of Materialise Mimics
-// ("Bone (CT)", "Compact Bone (Adult CT)", "Spongial Bone (Adult CT)"), the set most cited for
-// bone segmentation from CT in the 3D-printing and surgical-planning literature. They assume a
-// calibrated CT in Hounsfield units; cone-beam CT grey values are not HU and need their own range.
+// Named HU ranges for CT. The numbers are Materialise Mimics' predefined CT thresholds ("Bone
+// (CT)" 226..3071, "Compact Bone (Adult CT)" 662..1988, "Spongial Bone (Adult CT)" 148..661) as the
+// 3D-printing and surgical-planning literature reproduces them; 3071 is the top of a 12-bit CT's
+// range (4095 - 1024). They were taken from that literature, not from a Mimics manual. They assume
+// a calibrated CT in Hounsfield units; cone-beam CT grey values are not HU and need their own range.
 struct ThresholdPreset {
   std::string name;   // "bone", "cortical-bone", "cancellous-bone"
   std::string label;  // what a panel shows
