@@ -108,6 +108,12 @@ DrillDock::DrillDock(DrillSession* session, DrillSoundPlayer* sound, QWidget* pa
   warning_->setStyleSheet("QLabel { color: white; background: #c0392b; font-weight: bold; padding: 4px; }");
   warning_->setVisible(false);
   layout->addWidget(warning_);
+  notice_ = new QLabel(this);
+  notice_->setObjectName("drill-notice");
+  notice_->setWordWrap(true);
+  notice_->setStyleSheet("QLabel { background: #f6e3a1; color: #4a3b00; padding: 4px; }");
+  notice_->setVisible(false);
+  layout->addWidget(notice_);
 
   auto* edits = new QHBoxLayout;
   undo_ = new QPushButton(tr("Undo stroke"), this);
@@ -189,6 +195,8 @@ void DrillDock::onActiveChanged(bool active) {
   // What a session records is fixed when it starts.
   for (QWidget* w : {static_cast<QWidget*>(record_), static_cast<QWidget*>(folder_), static_cast<QWidget*>(participant_)})
     w->setEnabled(!active);
+  notice_->setText(active ? session_->noCriticalNotice() : QString());
+  notice_->setVisible(active && !notice_->text().isEmpty());
   if (!active) {
     loop_->setText(tr("not running"));
     drill_->setChecked(false);
@@ -205,7 +213,7 @@ void DrillDock::onStateUpdated() {
   removed_->setText(tr("%1 mm³").arg(s.removedVolumeMm3, 0, 'f', 1));
   nearest_->setText(s.nearestCriticalSegment >= 0
                         ? tr("%1, %2 mm").arg(session_->segmentName(s.nearestCriticalSegment)).arg(s.nearestCriticalMm, 0, 'f', 1)
-                        : tr("none within reach"));
+                        : session_->knowsCriticalStructures() ? tr("none within reach") : tr("none known"));
   loop_->setText(tr("%1 Hz, worst tick %2 µs").arg(session_->tickRateHz(), 0, 'f', 0).arg(session_->worstTickMicros(), 0, 'f', 0));
 }
 

@@ -32,6 +32,7 @@ class DrillDock : public QWidget {
   QLabel* forceLabel() const { return forceText_; }
   QLabel* removedLabel() const { return removed_; }
   QLabel* warningLabel() const { return warning_; }
+  QLabel* noticeLabel() const { return notice_; }
   QListWidget* log() const { return log_; }
   QCheckBox* recordBox() const { return record_; }
   QLineEdit* recordFolder() const { return folder_; }
@@ -67,6 +68,7 @@ class DrillDock : public QWidget {
   QLabel* nearest_;
   QLabel* loop_;
   QLabel* warning_;
+  QLabel* notice_ = nullptr;  // no critical structures known
   QPushButton* undo_;
   QPushButton* reset_;
   QPushButton* save_;

@@ -14,14 +14,23 @@
 namespace fivrs::engine {
 
 std::unique_ptr<DrillEngine> DrillEngine::create(std::shared_ptr<const Dataset> anatomy,
-                                                 const sim::DrillParameters& parameters, std::string* error) {
+                                                 const sim::DrillParameters& parameters, std::string* error,
+                                                 const sim::CtMaterialTable* ctMaterials) {
   if (!anatomy) {
-    if (error) *error = "open a data set with a segmentation first";
+    if (error) *error = "open a data set with a segmentation, or a CT, first";
     return nullptr;
   }
   try {
+    bool fromCt = false;
+    if (!anatomy->hasSegments()) {
+      // A plain CT: its densities are the material (sim/CtMaterials.h).
+      anatomy = sim::drillableFromCt(*anatomy, ctMaterials ? *ctMaterials : sim::CtMaterialTable::defaults());
+      fromCt = true;
+    }
     auto sim = std::make_unique<sim::DrillSimulation>(*anatomy, parameters);
-    return std::unique_ptr<DrillEngine>(new DrillEngine(std::move(anatomy), std::move(sim), parameters));
+    std::unique_ptr<DrillEngine> engine(new DrillEngine(std::move(anatomy), std::move(sim), parameters));
+    engine->fromCt_ = fromCt;
+    return engine;
   } catch (const std::invalid_argument& e) {
     if (error) *error = "'" + anatomy->name + "' cannot be drilled: " + e.what();
   } catch (const std::bad_alloc&) {
@@ -151,6 +160,12 @@ void DrillEngine::note(sim::SimEventKind kind, double value) {
   c.event.kind = kind;
   c.event.value = value;
   send(c);
+}
+
+bool DrillEngine::knowsCriticalStructures() const {
+  for (const sim::SegmentMaterial& m : sim_->material().segments())
+    if (m.critical) return true;
+  return false;
 }
 
 std::shared_ptr<Dataset> DrillEngine::drilledAnatomy(const uint8_t* occupancy) const {

@@ -16,6 +16,7 @@
 
 #include "core/Dataset.h"
 #include "io/recording/SessionRecorder.h"
+#include "sim/CtMaterials.h"
 #include "sim/DrillParameters.h"
 #include "sim/Scenario.h"
 #include "sim/ScenarioRunner.h"
@@ -40,11 +41,20 @@ class DrillEngine {
   static constexpr double kStaleInputSeconds = 0.25;
 
   // Null with *error = "'<name>' cannot be drilled: <why>" or "not enough memory to drill ...".
+  // An anatomy without segments that is a CT is drilled from its Hounsfield units
+  // (sim/CtMaterials.h, with `ctMaterials` or the default table): anatomy() is then the CT with
+  // its derived material segmentation, and knowsCriticalStructures() is false.
   static std::unique_ptr<DrillEngine> create(std::shared_ptr<const Dataset> anatomy,
-                                             const sim::DrillParameters& parameters = {}, std::string* error = nullptr);
+                                             const sim::DrillParameters& parameters = {}, std::string* error = nullptr,
+                                             const sim::CtMaterialTable* ctMaterials = nullptr);
   ~DrillEngine();  // stops the loop and closes the recording
 
   const Dataset& anatomy() const { return *anatomy_; }
+  std::shared_ptr<const Dataset> anatomyPtr() const { return anatomy_; }
+  // True when the anatomy came from a CT's densities (no segmentation was given).
+  bool drilledFromCt() const { return fromCt_; }
+  // Whether any segment is critical: without one, no warning can ever sound.
+  bool knowsCriticalStructures() const;
   sim::DrillSimulation& simulation() { return *sim_; }
   const sim::DrillSimulation& simulation() const { return *sim_; }
 
@@ -101,6 +111,7 @@ class DrillEngine {
   std::unique_ptr<recording::SessionRecorder> recorder_;
   std::vector<std::string> lastFiles_;
   std::string lastError_;
+  bool fromCt_ = false;
 };
 
 }  // namespace fivrs::engine

@@ -1,6 +1,8 @@
 #include "DrillCommand.h"
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <iostream>
 #include <memory>
 
@@ -15,15 +17,16 @@
 
 const char* const kDrillUsage =
     "  drill PATH --scenario SCENARIO.json --out DIR [--realtime] [--save-result FILE.seg.nrrd]\n"
-    "        [--batch-seconds S] [--participant ID] [--json]\n"
-    "                                      run a scripted drilling session headless and record it\n";
+    "        [--batch-seconds S] [--participant ID] [--ct-materials TABLE.json] [--json]\n"
+    "                                      run a scripted drilling session headless and record it\n"
+    "                                      (a CT without segmentation is drilled from its densities)\n";
 
 namespace {
 
 using fivrs::cli::fail;
 
 struct DrillOptions {
-  std::string path, scenario, out, saveResult, participant = "anonymous";
+  std::string path, scenario, out, saveResult, participant = "anonymous", ctMaterials;
   double batchSeconds = 30.0;
   bool realtime = false, json = false;
 };
@@ -40,6 +43,7 @@ bool parse(const std::vector<std::string>& args, DrillOptions* o, std::string* e
     else if (a == "--out") { if (!value(&o->out)) return false; }
     else if (a == "--save-result") { if (!value(&o->saveResult)) return false; }
     else if (a == "--participant") { if (!value(&o->participant)) return false; }
+    else if (a == "--ct-materials") { if (!value(&o->ctMaterials)) return false; }
     else if (a == "--batch-seconds") {
       std::string v;
       if (!value(&v)) return false;
@@ -74,8 +78,19 @@ int runDrill(const std::vector<std::string>& args) {
   if (ec) return fail("cannot create the recording folder '" + o.out + "': " + ec.message());
 
   std::string why;
-  auto engine = fivrs::engine::DrillEngine::create(loaded.datasets.front(), {}, &why);
+  fivrs::sim::CtMaterialTable table = fivrs::sim::CtMaterialTable::defaults();
+  if (!o.ctMaterials.empty()) {
+    std::ifstream in(o.ctMaterials);
+    if (!in) return fail("cannot read the CT material table '" + o.ctMaterials + "'");
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (!fivrs::sim::CtMaterialTable::fromJson(text, &table, &why)) return fail("'" + o.ctMaterials + "': " + why);
+  }
+  auto engine = fivrs::engine::DrillEngine::create(loaded.datasets.front(), {}, &why, &table);
   if (!engine) return fail("'" + o.path + "': " + why);
+  if (!engine->knowsCriticalStructures())
+    std::cerr << "warning: '" << o.path << "': "
+              << (engine->drilledFromCt() ? "no segmentation: drilled from its densities (CT material table); " : "")
+              << "no critical structures are known, so no warning can sound\n";
   // The recorder drains its own channel on its own thread; the simulation never waits for disk
   // in real time, and waits for the recorder (not the other way round) when running ahead.
   engine->setBurr(scenario.waypoints.front().burr);

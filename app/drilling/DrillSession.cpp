@@ -75,6 +75,7 @@ bool DrillSession::start(QString* error) {
   emit activeChanged(true);
   emit eventLogged(tr("Drilling session started on %1 (drill off; Space or the pedal turns it on).")
                        .arg(QString::fromStdString(dataset_->name)));
+  if (!knowsCriticalStructures()) emit eventLogged(noCriticalNotice());
   return true;
 }
 
@@ -217,6 +218,18 @@ void DrillSession::resetAnatomy() {
 
 double DrillSession::worstTickMicros() const { return active() ? engine_->worstTickMicros() : 0.0; }
 
+bool DrillSession::knowsCriticalStructures() const { return !engine_ || engine_->knowsCriticalStructures(); }
+
+QString DrillSession::noCriticalNotice() const {
+  if (knowsCriticalStructures()) return {};
+  return engine_->drilledFromCt()
+             ? tr("No critical structures are known: this CT has no segmentation, so it is drilled from its densities "
+                  "and no warning will sound near a nerve or vessel. Mark them with the segment editor or automatic "
+                  "segmentation first.")
+             : tr("No segment is marked critical: no warning will sound near a nerve or vessel. Mark them in the "
+                  "Segments panel.");
+}
+
 QString DrillSession::segmentName(int index) const {
   if (!engine_ || index < 0 || index >= int(engine_->simulation().material().segments().size())) return tr("material");
   return QString::fromStdString(engine_->simulation().material().segments()[std::size_t(index)].name);
@@ -294,7 +307,7 @@ void DrillSession::handleEvent(const sim::SimEvent& e) {
 }
 
 std::shared_ptr<Dataset> DrillSession::drilledDataset() const {
-  if (!engine_ || !dataset_ || !dataset_->segmentation || !dataset_->occupancy) return nullptr;
+  if (!engine_ || !dataset_ || !dataset_->occupancy) return nullptr;
   // From the displayed occupancy, so it is safe while the loop runs (the engine's one rule).
   auto out = engine_->drilledAnatomy(dataset_->occupancy->data<uint8_t>());
   out->occupancy.reset();

@@ -108,6 +108,11 @@ class DrillSession : public QObject {
   double worstTickMicros() const;
   double tickRateHz() const { return measuredRateHz_; }
   QString warningText() const { return warningText_; }
+  // While a session runs: false when no segment is critical (a plain CT drilled from its
+  // densities, or a segmentation without nerves and vessels): no warning can sound.
+  bool knowsCriticalStructures() const;
+  // A line for the dock and the HUD saying so, "" when critical structures are known.
+  QString noCriticalNotice() const;
   QString segmentName(int index) const;
 
   // Drains now (the timer does it every frame); tests call it.

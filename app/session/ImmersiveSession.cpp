@@ -223,6 +223,9 @@ void ImmersiveSession::updateHud() {
   h.warning = drill_->warningText();
   const QString eyes = eyes_ ? eyes_->hudText() : QString();
   h.status = eyes.isEmpty() ? status_ : eyes;
+  // Said once on the HUD for the whole session: no warning will ever come.
+  if (h.status.isEmpty() && drill_->active() && !drill_->knowsCriticalStructures())
+    h.status = tr("No critical structures known: no warnings");
   hud_->update(h);
 }
 

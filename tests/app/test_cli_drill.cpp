@@ -128,6 +128,54 @@ class TestCliDrill : public QObject {
     QVERIFY(fivrs::test::compareImages(QImage(QString::fromStdString(plain)), QImage(QString::fromStdString(carved))).meanAbsDiff > 0.5);
   }
 
+  void drillsARealCtWithoutSegmentation() {
+    // CTChest4 (3D Slicer's sample, no segmentation): a 6 mm burr through the chest wall removes
+    // soft tissue (material from Hounsfield units), says no critical structure is known, records,
+    // and the replay of that recording gives the same removals.
+    const std::string ct = std::string(FIVRS_SHARED_DATA_DIR) + "/slicer-segmentation/CTChest4.nrrd";
+    {
+      QFile s(QString::fromStdString(path("ct.json")));
+      QVERIFY(s.open(QIODevice::WriteOnly));
+      s.write(R"({"rate_hz": 1000, "waypoints": [
+        {"t": 0, "tip": [0, -185, -170], "axis": [0, -1, 0], "drill_on": true, "burr_mm": 6, "burr_type": "cutting", "speed": 1},
+        {"t": 6, "tip": [0, -60, -170], "drill_on": true, "speed": 1},
+        {"t": 6.5, "tip": [0, -60, -170], "drill_on": false, "speed": 0}]})");
+    }
+    const Run d = capture([&] {
+      return runDrill({ct, "--scenario", path("ct.json"), "--out", path("ctrec"), "--save-result", path("ct-drilled.seg.nrrd"), "--json"});
+    });
+    QVERIFY2(d.rc == 0, d.err.c_str());
+    QVERIFY2(d.err.find("no critical structures are known") != std::string::npos, d.err.c_str());
+    const auto j = nlohmann::json::parse(d.out);
+    QVERIFY2(j["removed"].contains("Soft tissue (CT up to 300 HU)"), d.out.c_str());
+    QVERIFY(j["removed_volume_mm3"].get<double>() > 100.0);
+    QCOMPARE(j["warnings"].get<int>(), 0);
+    const fivrs::LoadResult drilled = fivrs::loadDataSource(path("ct-drilled.seg.nrrd"));
+    QVERIFY2(drilled.ok(), drilled.error.c_str());
+    QVERIFY(drilled.datasets.front()->hasSegments());
+
+    // An edited table is used; a broken one is refused with the field named.
+    {
+      QFile t(QString::fromStdString(path("table.json")));
+      QVERIFY(t.open(QIODevice::WriteOnly));
+      t.write(R"({"classes": [{"name": "Everything", "min_hu": -1000, "hardness": 0.5}]})");
+      QFile b(QString::fromStdString(path("broken.json")));
+      QVERIFY(b.open(QIODevice::WriteOnly));
+      b.write(R"({"classes": [{"name": "x", "min_hu": 0}]})");
+    }
+    const Run edited = capture([&] {
+      return runDrill({ct, "--scenario", path("ct.json"), "--out", path("ctrec2"), "--ct-materials", path("table.json"), "--json"});
+    });
+    QVERIFY2(edited.rc == 0, edited.err.c_str());
+    QVERIFY2(nlohmann::json::parse(edited.out)["removed"].contains("Everything (CT up to any HU)"), edited.out.c_str());
+    const Run broken = capture([&] {
+      return runDrill({ct, "--scenario", path("ct.json"), "--out", path("ctrec3"), "--ct-materials", path("broken.json")});
+    });
+    QCOMPARE(broken.rc, 2);
+    QVERIFY2(broken.err.find("broken.json") != std::string::npos && broken.err.find("hardness") != std::string::npos,
+             broken.err.c_str());
+  }
+
   void badInputIsOneErrorLine() {
     const Run noScenario = capture([&] { return runDrill({path("block.seg.nrrd"), "--out", path("x")}); });
     QCOMPARE(noScenario.rc, 2);

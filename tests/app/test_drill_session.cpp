@@ -1,6 +1,7 @@
 // A live drilling session in the workstation (Xvfb): the haptic thread carves the displayed
 // anatomy, the 3D view shows the drill and the warning, the Drill dock shows force and volume,
 // and stopping leaves a drilled anatomy that can be saved.
+#include <QDir>
 #include <QDockWidget>
 #include <QLabel>
 #include <QPushButton>
@@ -149,15 +150,35 @@ class TestDrillSession : public QObject {
     session->stop();
   }
 
-  void aDataSetWithoutSegmentsCannotBeDrilled() {
+  void anImageThatIsNotACtCannotBeDrilled() {
     MainWindow window;
-    auto ct = test::makeBlock(4.0, 0.5);
-    ct->segmentation.reset();
-    ct->image = std::make_shared<Volume>(ct->image->geometry(), ScalarType::Int16);
-    window.document()->addDataset(ct);
+    auto plain = test::makeBlock(4.0, 0.5);
+    plain->segmentation.reset();
+    plain->image = std::make_shared<Volume>(plain->image->geometry(), ScalarType::Int16);  // all 0: no air, no bone
+    window.document()->addDataset(plain);
     QString error;
     QVERIFY(!window.drillSession()->start(&error));
-    QVERIFY2(error.contains("segmentation"), qPrintable(error));
+    QVERIFY2(error.contains("segmentation") && error.contains("Hounsfield"), qPrintable(error));
+  }
+
+  void aRealCtWithoutSegmentationIsDrilledAndSaysNoStructureIsKnown() {
+    MainWindow window;
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QString error;
+    QVERIFY2(window.openPath(QString(FIVRS_SHARED_DATA_DIR) + "/slicer-segmentation/CTChest4.nrrd", &error), qPrintable(error));
+    DrillSession* session = window.drillSession();
+    QVERIFY2(session->start(&error), qPrintable(error));
+    QVERIFY(!session->knowsCriticalStructures());
+    auto* dock = window.findChild<DrillDock*>();
+    QVERIFY(dock);
+    if (QDockWidget* d = window.dock("dock-drill")) d->raise();
+    QTRY_VERIFY(dock->noticeLabel()->isVisible());
+    QVERIFY2(dock->noticeLabel()->text().contains("No critical structures are known"), qPrintable(dock->noticeLabel()->text()));
+    const QString shots = qEnvironmentVariable("FIVRS_TEST_SCREENSHOTS", QDir::tempPath());
+    dock->grab().save(shots + "/drill_dock_ct.png");
+    session->stop();
+    QVERIFY(!dock->noticeLabel()->isVisible());
   }
 };
 

@@ -59,7 +59,48 @@ class TestDrillEngine : public QObject {
     plain->image = std::make_shared<Volume>(plain->geometry(), ScalarType::Int16);
     plain->name = "plain CT";
     QVERIFY(!DrillEngine::create(plain, {}, &error));
-    QVERIFY2(error.find("'plain CT' cannot be drilled") != std::string::npos, error.c_str());
+    QVERIFY2(error.find("'plain CT' cannot be drilled") != std::string::npos && error.find("Hounsfield") != std::string::npos,
+             error.c_str());
+  }
+
+  void aPlainCtIsDrilledFromItsDensities() {
+    // The same stroke into an 8 mm CT cube of cancellous (500 HU) and of dense bone (2000 HU):
+    // both drill, the denser less; no critical structure is known; an MR is refused, saying why.
+    auto ctBlock = [](int16_t hu) {
+      auto d = test::makeBlock(8.0, 0.2);
+      d->segmentation.reset();
+      d->image = std::make_shared<Volume>(d->geometry(), ScalarType::Int16);
+      std::fill_n(d->image->data<int16_t>(), d->geometry().voxelCount(), hu);
+      d->modality = "CT";
+      d->name = "CT block";
+      return d;
+    };
+    double removed[2] = {0, 0};
+    for (int dense : {0, 1}) {
+      std::string error;
+      auto engine = DrillEngine::create(ctBlock(dense ? 2000 : 500), {}, &error);
+      QVERIFY2(engine, error.c_str());
+      QVERIFY(engine->drilledFromCt());
+      QVERIFY(!engine->knowsCriticalStructures());
+      QCOMPARE(engine->anatomy().segmentation->segments().size(), std::size_t(1));
+      const sim::ScenarioRunSummary summary = engine->runScenario(stroke(), sim::Pacing::AsFastAsPossible);
+      QCOMPARE(summary.warnings, 0);
+      removed[dense] = summary.removedVolumeMm3;
+      const auto drilled = engine->drilledAnatomy();
+      QVERIFY(drilled && drilled->segmentation);
+    }
+    QVERIFY2(removed[1] > 0.5 && removed[0] > removed[1] * 1.2,
+             qPrintable(QString("cancellous %1 mm3, dense %2 mm3").arg(removed[0]).arg(removed[1])));
+    auto mr = ctBlock(300);
+    mr->modality = "MR";
+    std::string error;
+    QVERIFY(!DrillEngine::create(mr, {}, &error));
+    QVERIFY2(error.find("'CT block' cannot be drilled") != std::string::npos && error.find("MR, not CT") != std::string::npos,
+             error.c_str());
+    // A segmented anatomy knows its critical structures (the block's nerve).
+    auto block = test::makeBlock(4.0, 0.5);
+    auto segmented = DrillEngine::create(block, {}, &error);
+    QVERIFY(segmented && !segmented->drilledFromCt() && segmented->knowsCriticalStructures());
   }
 
   void aRecordedScenarioReplaysToTheEnginesResult() {

@@ -1,5 +1,6 @@
 fivrs_add_test(test_drill_sound SOURCES test_drill_sound.cpp LIBS fivrs_sim)
 fivrs_add_test(test_drill_simulation SOURCES test_drill_simulation.cpp LIBS fivrs_sim)
+fivrs_add_test(test_ct_materials SOURCES test_ct_materials.cpp LIBS fivrs_sim fivrs_io)
 fivrs_add_test(test_stroke_history SOURCES test_stroke_history.cpp LIBS fivrs_sim)
 # Allocation counting replaces operator new: not under the sanitizers, which own the allocator.
 if(NOT FIVRS_SANITIZE)
