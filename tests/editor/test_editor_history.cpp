@@ -10,9 +10,11 @@
 #include "EditorFixtures.h"
 #include "editor/BrushEffect.h"
 #include "editor/EffectRunner.h"
+#include "editor/FillBetweenSlicesEffect.h"
 #include "editor/IslandsEffect.h"
 #include "editor/LogicalEffect.h"
 #include "editor/MarginEffect.h"
+#include "editor/SmoothingEffect.h"
 #include "editor/SegmentEditor.h"
 #include "editor/ThresholdEffect.h"
 
@@ -28,6 +30,7 @@ class TestEditorHistory : public QObject {
   void overwriteNoneTakesOnlyFreeVoxels();
   void patchesCoverOnlyWhatChangedPerLayer();
   void undoRedoRestoreTheExactBytes();
+  void everyEffectIsUndoable();
   void stepsKeepOnlyTheChangedBox();
   void historyHasAMemoryBound();
   void runnerReportsProgressAndCommits();
@@ -259,6 +262,52 @@ void TestEditorHistory::undoRedoRestoreTheExactBytes() {
   ed.undo();
   ed.renameSegment(0, "new");
   QVERIFY(!ed.history().canRedo());
+}
+
+void TestEditorHistory::everyEffectIsUndoable() {
+  const ImageGeometry g = grid({24, 24, 12}, {1, 1, 1});
+  // The edited segment: two squares on slices 2 and 8 (fill has slices 3..7 to fill), a block
+  // above them with a spike and a hole, three islands (median, opening, closing and islands have
+  // something to change); B to combine with, on a second layer.
+  BinaryMask a = unite(block(g, {4, 4, 2}, {11, 11, 2}), block(g, {4, 4, 8}, {11, 11, 8}));
+  a = unite(a, block(g, {15, 15, 9}, {19, 19, 11}));
+  a.set(20, 17, 10, true);
+  a.set(17, 17, 10, false);  // a hole for closing to fill
+  const BinaryMask b = block(g, {8, 8, 0}, {16, 16, 11});
+  std::shared_ptr<const Effect> effects[] = {
+      std::make_shared<ThresholdEffect>(100, 150),
+      std::make_shared<BrushEffect>(BrushMode::Paint, std::vector<Vec3>{g.indexToPhysical({2, 20, 10})}, 3),
+      std::make_shared<BrushEffect>(BrushMode::Erase, std::vector<Vec3>{g.indexToPhysical({17, 17, 10})}, 3),
+      std::make_shared<IslandsEffect>(IslandsMode::KeepLargest),
+      std::make_shared<IslandsEffect>(IslandsMode::RemoveSmaller, 65),  // the 64-voxel squares go
+      std::make_shared<IslandsEffect>(IslandsMode::Split, 0),
+      std::make_shared<MarginEffect>(1.5),
+      std::make_shared<MarginEffect>(-1),
+      std::make_shared<SmoothingEffect>(SmoothingMethod::Median, 3),
+      std::make_shared<SmoothingEffect>(SmoothingMethod::Opening, 3),
+      std::make_shared<SmoothingEffect>(SmoothingMethod::Closing, 5),
+      std::make_shared<LogicalEffect>(LogicalOperation::Copy, "s2"),
+      std::make_shared<LogicalEffect>(LogicalOperation::Add, "s2"),
+      std::make_shared<LogicalEffect>(LogicalOperation::Subtract, "s2"),
+      std::make_shared<LogicalEffect>(LogicalOperation::Intersect, "s2"),
+      std::make_shared<FillBetweenSlicesEffect>(),
+  };
+  for (const auto& effect : effects) {
+    // B on a second layer, overlapping A, so subtract and intersect have voxels to act on.
+    auto seg = segmentationOf(g, {&a});
+    seg->addLayer();
+    for (std::size_t n = 0; n < b.size(); ++n) seg->layer(1).bytes()[n] = b.at(n) ? 1 : 0;
+    seg->segments().push_back({"Segment_2", "s2", 1, 1, {0, 1, 0}});
+    SegmentEditor ed(seg, rampImage(g));
+    const Snapshot before = snapshot(ed.segmentation());
+    QVERIFY2(ed.apply(0, effect), effect->describe().c_str());
+    const Snapshot after = snapshot(ed.segmentation());
+    QVERIFY2(!(after == before), effect->describe().c_str());
+    QVERIFY(ed.undo());
+    QVERIFY2(snapshot(ed.segmentation()) == before, effect->describe().c_str());
+    QVERIFY(ed.redo());
+    QVERIFY2(snapshot(ed.segmentation()) == after, effect->describe().c_str());
+  }
 }
 
 void TestEditorHistory::stepsKeepOnlyTheChangedBox() {
