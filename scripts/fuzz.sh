@@ -13,7 +13,7 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 seconds="${FIVRS_FUZZ_SECONDS:-60}"
 data="${FIVRS_SHARED_DATA_DIR:-$root/../shared/data}"
-targets=(fuzz_nrrd_header fuzz_segnrrd_metadata fuzz_adf_yaml)
+targets=(fuzz_nrrd_header fuzz_segnrrd_metadata fuzz_adf_yaml fuzz_dicom_header)
 max_len=16384
 
 command -v clang++ >/dev/null || { echo "error: clang++ not found; install clang (apt-get install clang)" >&2; exit 2; }
@@ -48,6 +48,11 @@ for f in "$data"/slicer-segmentation/*.seg.nrrd; do
   nrrd_header "$f" | grep -a ':=' | head -c "$max_len" >"$work/corpus/fuzz_segnrrd_metadata/fields-$(basename "$f")" || true
 done
 find "$data" \( -name '*.yaml' -o -name '*.yml' \) -size -16k -exec cp {} "$work/corpus/fuzz_adf_yaml/" \;
+# DICOM headers: the first max_len bytes of the shared files (every transfer syntax, a slice of
+# the MR series); the pixel data they cut short is part of what the header pass must handle.
+for f in "$data"/dicom-transfer-syntaxes/*.dcm "$data"/dicom-mr-series/brain_001.dcm; do
+  [ -f "$f" ] && head -c "$max_len" "$f" >"$work/corpus/fuzz_dicom_header/$(basename "$f")"
+done
 # Inputs that once crashed a target (tests/fuzz/regressions/<target>/) run first, every time.
 for t in "${targets[@]}"; do
   [ -d "tests/fuzz/regressions/$t" ] && cp tests/fuzz/regressions/"$t"/* "$work/corpus/$t/" 2>/dev/null || true
@@ -58,11 +63,16 @@ export UBSAN_OPTIONS="${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}"
 # Dictionaries (tests/fuzz/*.dict) for the targets whose parsers are uninstrumented (yaml-cpp) or
 # keyed by long field names.
 declare -A dict=([fuzz_segnrrd_metadata]=tests/fuzz/segnrrd.dict [fuzz_adf_yaml]=tests/fuzz/adf_yaml.dict)
+# DCMTK cannot leave values on disk in a deflated data set: it allocates what an element's length
+# declares (up to 4 GB, untouched beyond the bytes present) before finding the stream short. One
+# allocation up to that is tolerated for the DICOM target; memory in use stays under -rss_limit_mb.
+declare -A malloc_limit=([fuzz_dicom_header]=4200)
 failed=()
 for t in "${targets[@]}"; do
   echo "== $t: ${seconds}s, seeds: $(ls "$work/corpus/$t" | wc -l)"
   extra=()
   [ -n "${dict[$t]:-}" ] && extra+=("-dict=$root/${dict[$t]}")
+  [ -n "${malloc_limit[$t]:-}" ] && extra+=("-malloc_limit_mb=${malloc_limit[$t]}")
   if build-fuzz/tests/"$t" -max_total_time="$seconds" -rss_limit_mb=2048 -max_len="$max_len" -timeout=25 \
        -print_final_stats=1 -artifact_prefix="$work/artifacts/$t/" "${extra[@]}" "$work/corpus/$t" >"$work/$t.log" 2>&1; then
     grep -E '^(#[0-9]+.*DONE|Done [0-9]+ runs|stat::number_of_executed_units|stat::peak_rss_mb)' "$work/$t.log" | tail -3 || true

@@ -368,14 +368,16 @@ DicomFile DicomScanner::readHeader(const std::string& path, bool keepDataset) {
                          : "no pixel data: " + sopClassName(f.sopClassUid);
       return f;
     }
-    if (f.rows <= 0 || f.columns <= 0 || f.rows > 65535 || f.columns > 65535 ||
+    if (f.rows <= 0 || f.columns <= 0 || f.rows > 65535 || f.columns > 65535 || f.samplesPerPixel < 1 ||
+        f.samplesPerPixel > 4 ||
         (f.bitsAllocated != 8 && f.bitsAllocated != 16 && f.bitsAllocated != 32) ||
         f.bitsStored < 1 || f.bitsStored > f.bitsAllocated || f.highBit < f.bitsStored - 1 ||
         f.highBit >= f.bitsAllocated) {
       f.error = "image attributes are inconsistent (Rows " + std::to_string(f.rows) +
                 ", Columns " + std::to_string(f.columns) + ", BitsAllocated " +
                 std::to_string(f.bitsAllocated) + ", BitsStored " +
-                std::to_string(f.bitsStored) + ", HighBit " + std::to_string(f.highBit) + ")";
+                std::to_string(f.bitsStored) + ", HighBit " + std::to_string(f.highBit) + ", SamplesPerPixel " +
+                std::to_string(f.samplesPerPixel) + ")";
       return f;
     }
     const int claimedFrames = f.numberOfFrames;

@@ -2,9 +2,10 @@
 # `cmake --preset fuzz`, then scripts/fuzz.sh builds and runs them with corpora from shared/data).
 # The sources under test are compiled into each target with the fuzzer's coverage and
 # AddressSanitizer/UndefinedBehaviorSanitizer instrumentation; fivrs_core (data model) and the
-# system libraries (zlib, libdeflate, yaml-cpp, libpng) are linked uninstrumented.
+# system libraries (zlib, libdeflate, yaml-cpp, libpng, DCMTK) are linked uninstrumented.
 #   build-fuzz/tests/fuzz_segnrrd_metadata -max_len=16384 -rss_limit_mb=2048 CORPUS_DIR
 #   build-fuzz/tests/fuzz_adf_yaml -max_len=16384 -rss_limit_mb=2048 CORPUS_DIR
+#   build-fuzz/tests/fuzz_dicom_header -max_len=16384 -rss_limit_mb=2048 CORPUS_DIR
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES Clang)
   return()
 endif()
@@ -40,3 +41,11 @@ fivrs_add_fuzzer(fuzz_adf_yaml
           ${FIVRS_SOURCE_DIR}/io/adf/PngRgba.cpp ${FIVRS_SOURCE_DIR}/io/common/MemoryGuard.cpp
   MODULES fivrs_io_adf fivrs_io_common
   LIBS fivrs_core yaml-cpp nlohmann_json::nlohmann_json PNG::PNG)
+
+find_package(DCMTK REQUIRED CONFIG)
+find_package(Threads REQUIRED)
+fivrs_add_fuzzer(fuzz_dicom_header
+  SOURCES fuzz_dicom_header.cpp ${FIVRS_SOURCE_DIR}/io/dicom/DicomScanner.cpp ${FIVRS_SOURCE_DIR}/io/dicom/EnhancedMultiframe.cpp
+          ${FIVRS_SOURCE_DIR}/io/dicom/DicomLibraries.cpp
+  MODULES fivrs_io_dicom fivrs_io_common
+  LIBS fivrs_core DCMTK::DCMTK Threads::Threads)
