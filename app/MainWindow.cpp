@@ -16,6 +16,8 @@
 #include "BackgroundLoader.h"
 #include "DicomBrowserDock.h"
 #include "RecordingsDock.h"
+#include "app/editor/SegmentEditorModel.h"
+#include "app/editor/SegmentEditorPanel.h"
 #include "app/pacs/PacsModel.h"
 #include "app/pacs/PacsPanel.h"
 #include "devices/KeyboardMouseDevice.h"
@@ -100,6 +102,21 @@ void MainWindow::buildDocks() {
     if (QDockWidget* d = dock("dock-dicom")) d->raise();
   });
   connect(data_, &DataPanel::openRequested, this, &MainWindow::openWithDialog);
+  editorModel_ = new SegmentEditorModel(document_.get(), this);
+  editor_ = new SegmentEditorPanel(editorModel_, this);
+  connect(editor_, &SegmentEditorPanel::saveRequested, this, &MainWindow::saveSegmentationWithDialog);
+  // Paint or Erase chosen: the slice views' left button paints the stroke instead of moving the
+  // crosshair (Slicer's behaviour with an effect active).
+  connect(editor_, &SegmentEditorPanel::brushChanged, this, [this](bool active, double diameterMm) {
+    SliceView::Tool tool;
+    if (active) {
+      tool.diameterMm = diameterMm;
+      tool.pointer = [model = editorModel_](const Vec3& lps, SliceView::ToolPhase phase) {
+        model->brushPoint(lps, phase == SliceView::ToolPhase::Release);
+      };
+    }
+    for (SliceView* v : slices_) v->setTool(tool);
+  });
 
   QDockWidget* d3 = makeDock(this, tr("3D view"), "dock-3d", view3D_);
   QDockWidget* dAx = makeDock(this, tr("Axial"), "dock-axial", slices_[0]);
@@ -109,6 +126,7 @@ void MainWindow::buildDocks() {
   QDockWidget* dData = makeDock(this, tr("Data"), "dock-data", data_);
   QDockWidget* dDicom = makeDock(this, tr("DICOM browser"), "dock-dicom", dicom_);
   QDockWidget* dPacs = makeDock(this, tr("PACS"), "dock-pacs", pacs_);
+  QDockWidget* dEditor = makeDock(this, tr("Segment editor"), "dock-segment-editor", editor_);
   QDockWidget* dRender = makeDock(this, tr("Rendering"), "dock-rendering", new RenderingPanel(view3D_, this));
   const DrillingPanels drilling = buildDrilling();
   QDockWidget* dDrill = makeDock(this, tr("Drill"), "dock-drill", drilling.drill);
@@ -125,6 +143,8 @@ void MainWindow::buildDocks() {
   tabifyDockWidget(dData, dDicom);
   tabifyDockWidget(dData, dPacs);
   dData->raise();
+  addDockWidget(Qt::LeftDockWidgetArea, dEditor);
+  tabifyDockWidget(dSeg, dEditor);
   addDockWidget(Qt::LeftDockWidgetArea, dRender);
   tabifyDockWidget(dSeg, dRender);
   addDockWidget(Qt::LeftDockWidgetArea, dDrill);

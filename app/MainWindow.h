@@ -25,6 +25,8 @@ class DrillSession;
 class DrillSoundPlayer;
 class MetricsDock;
 class PacsModel;
+class SegmentEditorModel;
+class SegmentEditorPanel;
 class PacsPanel;
 class RecordingsDock;
 struct LoadResult;
@@ -44,6 +46,7 @@ class MainWindow : public QMainWindow {
   SegmentsPanel* segmentsPanel() const { return segments_; }
   DicomBrowserDock* dicomBrowser() const { return dicom_; }
   PacsPanel* pacsPanel() const { return pacs_; }
+  SegmentEditorPanel* segmentEditor() const { return editor_; }
   DrillSession* drillSession() const { return drillSession_; }
   RecordingsDock* recordingsDock() const { return recordings_; }
   QDockWidget* dock(const QString& objectName) const;
@@ -107,6 +110,8 @@ class MainWindow : public QMainWindow {
   DicomBrowserDock* dicom_ = nullptr;
   PacsModel* pacsModel_ = nullptr;
   PacsPanel* pacs_ = nullptr;
+  SegmentEditorModel* editorModel_ = nullptr;
+  SegmentEditorPanel* editor_ = nullptr;
   DrillSession* drillSession_ = nullptr;
   DrillSoundPlayer* sound_ = nullptr;
   MetricsDock* metrics_ = nullptr;

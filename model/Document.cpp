@@ -73,6 +73,15 @@ void Document::setSegmentation(int index, std::shared_ptr<Segmentation> segmenta
   setSegmentation(index, std::move(segmentation));
 }
 
+void Document::editSegmentation(int index, const std::function<void(Segmentation&)>& edit) {
+  if (index < 0 || index >= datasetCount()) return;
+  Entry& e = datasets_[static_cast<std::size_t>(index)];
+  if (!e.dataset->segmentation) return;
+  edit(*e.dataset->segmentation);
+  e.voxelCounts = e.dataset->segmentation->voxelCounts();
+  emit segmentationReplaced(index);
+}
+
 void Document::setOccupancy(const std::shared_ptr<Dataset>& dataset, std::shared_ptr<Volume> occupancy) {
   if (!dataset) return;
   dataset->occupancy = std::move(occupancy);

@@ -31,6 +31,9 @@ class Document : public QObject {
   // and, when given, the warnings that come with it (a resampled segmentation says so).
   void setSegmentation(int index, std::shared_ptr<Segmentation> segmentation);
   void setSegmentation(int index, std::shared_ptr<Segmentation> segmentation, std::vector<Warning> warnings);
+  // Runs `edit` on data set `index`'s segmentation in place (the segment editor's commits, undo
+  // and redo), then recounts its voxels and tells the views (segmentationReplaced).
+  void editSegmentation(int index, const std::function<void(Segmentation&)>& edit);
 
   // Drilling and replay carve through these: the occupancy the views draw (null: none). Each
   // tells the views what changed when `dataset` is the active one; `dataset` must be one of this

@@ -112,6 +112,19 @@ class SliceCanvas : public QWidget {
     Index3 probe;
     const QString text = hovering_ && voxelAt(hoverPos_, &probe) ? view_->readout(probe) : view_->readout(ijk);
     p.drawText(rect().adjusted(6, 0, -6, -18), Qt::AlignLeft | Qt::AlignBottom, text);
+    if (view_->tool_.pointer && view_->tool_.diameterMm > 0) {
+      // The brush: its stroke so far, and its outline under the cursor, at its size in mm.
+      const double radius = 0.5 * view_->tool_.diameterMm * pixelsPerMm();
+      p.setRenderHint(QPainter::Antialiasing);
+      p.setPen(Qt::NoPen);
+      p.setBrush(QColor(255, 220, 0, 90));
+      for (const QPointF& point : stroke_) p.drawEllipse(point, radius, radius);
+      if (hovering_) {
+        p.setBrush(Qt::NoBrush);
+        p.setPen(QPen(QColor(255, 220, 0), 1.5));
+        p.drawEllipse(hoverPos_, radius, radius);
+      }
+    }
     if (!view_->overlayText_.isEmpty()) {
       // A drilling warning, where the trainee is looking.
       font.setBold(true);
@@ -126,14 +139,28 @@ class SliceCanvas : public QWidget {
 
   void mousePressEvent(QMouseEvent* e) override {
     lastPos_ = e->position();
-    if (e->button() == Qt::LeftButton) moveCrosshairTo(e->position());
+    if (e->button() == Qt::LeftButton && view_->tool_.pointer) {
+      stroke_.clear();
+      toolEvent(e->position(), SliceView::ToolPhase::Press);
+    } else if (e->button() == Qt::LeftButton) {
+      moveCrosshairTo(e->position());
+    }
+  }
+  void mouseReleaseEvent(QMouseEvent* e) override {
+    if (e->button() == Qt::LeftButton && view_->tool_.pointer) {
+      toolEvent(e->position(), SliceView::ToolPhase::Release);
+      stroke_.clear();
+      update();
+    }
   }
   void mouseMoveEvent(QMouseEvent* e) override {
     const QPointF delta = e->position() - lastPos_;
     lastPos_ = e->position();
     hovering_ = true;
     hoverPos_ = e->position();
-    if (e->buttons() & Qt::LeftButton) {
+    if ((e->buttons() & Qt::LeftButton) && view_->tool_.pointer) {
+      toolEvent(e->position(), SliceView::ToolPhase::Move);
+    } else if (e->buttons() & Qt::LeftButton) {
       moveCrosshairTo(e->position());
     } else if (e->buttons() & Qt::RightButton) {
       // Horizontal drag widens the window, vertical drag raises the level (Slicer's gesture).
@@ -176,6 +203,26 @@ class SliceCanvas : public QWidget {
   }
 
  private:
+  // The tool's event at a widget position (outside the image: nothing, except a release, which
+  // always ends the stroke where it last was inside).
+  void toolEvent(const QPointF& pos, SliceView::ToolPhase phase) {
+    auto d = view_->document_->activeDataset();
+    Index3 ijk;
+    if (d && voxelAt(pos, &ijk)) {
+      lastToolLps_ = d->geometry().indexToPhysical({double(ijk[0]), double(ijk[1]), double(ijk[2])});
+      stroke_.push_back(pos);
+    } else if (phase != SliceView::ToolPhase::Release || stroke_.empty()) {
+      return;
+    }
+    view_->tool_.pointer(lastToolLps_, phase);
+    update();
+  }
+  // Screen pixels per millimetre on the slice.
+  double pixelsPerMm() const {
+    const SliceImage& img = view_->image_;
+    return img.width > 0 ? imageRect().width() / (img.width * img.pixelWidthMm) : 0.0;
+  }
+
   void moveCrosshairTo(const QPointF& pos) {
     auto d = view_->document_->activeDataset();
     Index3 ijk;
@@ -184,6 +231,8 @@ class SliceCanvas : public QWidget {
   }
 
   SliceView* view_;
+  std::vector<QPointF> stroke_;  // the tool's points of the stroke in progress (widget coordinates)
+  Vec3 lastToolLps_{0, 0, 0};
   double zoom_ = 1.0;
   QPointF pan_;
   QPointF lastPos_, hoverPos_;
@@ -326,6 +375,14 @@ QString SliceView::readout(const Index3& ijk) const {
     }
   }
   return text;
+}
+
+void SliceView::setTool(Tool tool) {
+  tool_ = std::move(tool);
+  if (canvas_) {
+    canvas_->setCursor(tool_.pointer ? Qt::CrossCursor : Qt::ArrowCursor);
+    canvas_->update();
+  }
 }
 
 QPointF SliceView::canvasPositionOfVoxel(const Index3& ijk) const {

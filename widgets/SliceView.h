@@ -5,6 +5,7 @@
 // sets window/level, Ctrl+wheel zooms, middle drag pans.
 #include <QImage>
 #include <QWidget>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -41,6 +42,17 @@ class SliceView : public QWidget {
   // Widget position of a voxel's centre, for tests that click on known voxels.
   QPointF canvasPositionOfVoxel(const Index3& ijk) const;
 
+  // A left-button tool instead of moving the crosshair (the segment editor's brush): called with
+  // the LPS centre of the voxel under the mouse on press, at each drag step and on release. With
+  // diameterMm > 0 the brush's outline follows the cursor and the stroke is drawn as it goes.
+  enum class ToolPhase { Press, Move, Release };
+  struct Tool {
+    std::function<void(const Vec3& lps, ToolPhase phase)> pointer;  // empty: the crosshair
+    double diameterMm = 0.0;
+  };
+  void setTool(Tool tool);
+  const Tool& tool() const { return tool_; }
+
  private:
   friend class SliceCanvas;
   void onDatasetChanged();
@@ -54,6 +66,7 @@ class SliceView : public QWidget {
   SliceImage image_;
   int renderedSlice_ = -1;
   QString overlayText_;
+  Tool tool_;
   QSlider* slider_ = nullptr;
   QLabel* title_ = nullptr;
   SliceCanvas* canvas_ = nullptr;

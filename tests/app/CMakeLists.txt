@@ -35,3 +35,5 @@ set_tests_properties(test_session_supervisor test_session_dock test_session_eyet
 find_package(Qt6 6.4 REQUIRED COMPONENTS Network)
 fivrs_add_test(test_pacs_panel SOURCES pacs/test_pacs_panel.cpp LIBS fivrs_pacs_ui fivrs_io Qt6::Network GUI)
 set_tests_properties(test_pacs_panel PROPERTIES RUN_SERIAL TRUE)
+# The Segment editor dock in the main window on the real CT (Xvfb).
+fivrs_add_test(test_segment_editor_panel SOURCES editor/test_segment_editor_panel.cpp LIBS fivrs_app GUI)

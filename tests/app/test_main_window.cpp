@@ -102,7 +102,7 @@ class TestMainWindow : public QObject {
       MainWindow w;
       w.show();
       QVERIFY(QTest::qWaitForWindowExposed(&w));
-      QCOMPARE(w.docks().size(), 14);  // 3D, 3 slices, data, segments, DICOM, PACS, rendering, drill, devices, metrics, recordings, session
+      QCOMPARE(w.docks().size(), 15);  // 3D, 3 slices, data, segments, segment editor, DICOM, PACS, rendering, drill, devices, metrics, recordings, session
       QDockWidget* segments = w.dock("dock-segments");
       QDockWidget* coronal = w.dock("dock-coronal");
       QVERIFY(segments && coronal);
