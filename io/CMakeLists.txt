@@ -21,9 +21,10 @@ add_library(fivrs_io STATIC
   DataSource.cpp
   InfoJson.cpp
   Sha256.cpp
-  DatasetWriter.cpp)
+  DatasetWriter.cpp
+  DicomSegLoading.cpp DicomSegLoading.h)
 fivrs_module_headers(fivrs_io io SUBFOLDERS demo)
-target_link_libraries(fivrs_io PUBLIC fivrs_core fivrs_io_common fivrs_io_nrrd fivrs_io_dicom fivrs_io_adf fivrs_io_nifti
+target_link_libraries(fivrs_io PUBLIC fivrs_core fivrs_io_common fivrs_io_nrrd fivrs_io_dicom fivrs_io_dicomseg fivrs_io_adf fivrs_io_nifti
   PRIVATE Qt6::Core nlohmann_json::nlohmann_json OpenSSL::Crypto)
 
 # Replaying a recording onto its anatomy needs the readers of every format (fivrs_io).

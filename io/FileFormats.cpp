@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "io/adf/AdfStorage.h"
+#include "DicomSegLoading.h"
 #include "io/dicom/DicomReader.h"
 #include "io/nifti/NiftiStorage.h"
 #include "io/nrrd/NrrdReader.h"
@@ -49,8 +50,9 @@ std::vector<FileFormat> makeFormats() {
   f[4].name = "dicom";
   f[4].description = "DICOM";
   f[4].extraPatterns = {"*.dcm", "DICOMDIR"};
+  f[4].holdsSegmentations = true;  // DICOM SEG objects
   f[4].sniff = looksLikeDicom;
-  f[4].read = readDicom;
+  f[4].read = readDicomWithSegmentations;
   return f;
 }
 

@@ -81,7 +81,7 @@ class TestFileFormats : public QObject {
              r.error.c_str());
     QCOMPARE(QString::fromStdString(readablePatterns()),
              QString("*.seg.nrrd *.nrrd *.nhdr *.nii.gz *.nii *.yaml *.yml *.dcm DICOMDIR"));
-    QCOMPARE(QString::fromStdString(readablePatterns(true)), QString("*.seg.nrrd *.nrrd *.nhdr *.yaml *.yml"));
+    QCOMPARE(QString::fromStdString(readablePatterns(true)), QString("*.seg.nrrd *.nrrd *.nhdr *.yaml *.yml *.dcm DICOMDIR"));
     QCOMPARE(QString::fromStdString(writeFilters(FormatContents::Segmentation)),
              QString("3D Slicer segmentation (*.seg.nrrd);;FIVRS/AMBF volume (*.yaml *.yml)"));
   }

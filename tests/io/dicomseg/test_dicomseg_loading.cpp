@@ -1,0 +1,131 @@
+// DICOM SEG through the normal loader (loadDataSource, the "dicom" format): a SEG file alone
+// loads as a segmentation (and info lists its segments); a folder holding the real MR series
+// and a SEG made on it loads the series with the SEG's segments attached, voxel for voxel; a
+// SEG whose frames are on another grid is resampled onto its series with a warning.
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <filesystem>
+
+#include <dcmtk/config/osconfig.h>
+#include <dcmtk/dcmdata/dcdeftag.h>
+#include <dcmtk/dcmdata/dcfilefo.h>
+#include <nlohmann/json.hpp>
+
+#include "SegFixture.h"
+#include "io/DataSource.h"
+#include "io/InfoJson.h"
+#include "io/dicomseg/DicomSegWriter.h"
+
+using namespace fivrs;
+using fivrs::segtest::byName;
+using fivrs::segtest::maskOf;
+namespace fs = std::filesystem;
+
+namespace {
+const std::string kMr = std::string(FIVRS_SHARED_DATA_DIR) + "/dicom-mr-series";
+}
+
+class TestDicomSegLoading : public QObject {
+  Q_OBJECT
+  QTemporaryDir dir_;
+  std::shared_ptr<Dataset> mr_;
+  Segmentation made_;
+  std::string segPath_;
+
+  std::string folderWith(const std::string& name, const std::string& seg) {
+    const std::string folder = dir_.filePath(QString::fromStdString(name)).toStdString();
+    fs::create_directories(folder + "/mr");
+    for (const auto& e : fs::directory_iterator(kMr)) fs::copy_file(e.path(), folder + "/mr/" + e.path().filename().string());
+    fs::copy_file(seg, folder + "/seg.dcm");
+    return folder;
+  }
+
+ private slots:
+  void initTestCase() {
+    QVERIFY(dir_.isValid());
+    const LoadResult r = loadDataSource(kMr);
+    QVERIFY2(r.ok(), r.error.c_str());
+    mr_ = r.datasets.front();
+    QVERIFY(!mr_->segmentation);
+    made_ = segtest::makeTestSegmentation(*mr_);
+    segPath_ = dir_.filePath("made.seg.dcm").toStdString();
+    std::string error;
+    QVERIFY2(dicomseg::writeDicomSeg(made_, kMr, segPath_, {}, &error), error.c_str());
+  }
+
+  void aSegAloneIsASegmentation() {
+    const LoadResult r = loadDataSource(segPath_);
+    QVERIFY2(r.ok(), r.error.c_str());
+    QCOMPARE(r.datasets.size(), std::size_t(1));
+    const Dataset& d = *r.datasets.front();
+    QCOMPARE(d.modality, std::string("SEG"));
+    QVERIFY(d.hasSegments());
+    const auto info = nlohmann::json::parse(infoJson(r));
+    const auto& segments = info["volumes"][0]["segments"];
+    QCOMPARE(int(segments.size()), 3);
+    std::vector<std::string> names;
+    for (const auto& s : segments) names.push_back(s["name"]);
+    std::sort(names.begin(), names.end());
+    QCOMPARE(names, (std::vector<std::string>{"band", "box", "bright"}));
+    std::size_t boxVoxels = 0;
+    for (const auto& s : segments)
+      if (s["name"] == "box") boxVoxels = s["voxels"];
+    QCOMPARE(boxVoxels, std::size_t(80 * 80 * 8));
+  }
+
+  void aFolderGivesTheSeriesWithTheSegments() {
+    const LoadResult r = loadDataSource(folderWith("study", segPath_));
+    QVERIFY2(r.ok(), r.error.c_str());
+    QCOMPARE(r.datasets.size(), std::size_t(1));
+    QVERIFY2(r.rejected.empty(), r.rejected.empty() ? "" : r.rejected.front().reason.c_str());
+    const Dataset& d = *r.datasets.front();
+    QCOMPARE(d.id, mr_->id);
+    QVERIFY(d.image->bytes() == mr_->image->bytes());
+    QVERIFY(d.segmentation);
+    QVERIFY(d.segmentation->geometry().sameGrid(d.geometry()));
+    for (const Warning& w : d.warnings) QVERIFY2(w.code != "resampled", w.message.c_str());
+    QCOMPARE(int(d.segmentation->segments().size()), 3);
+    for (const Segment& s : made_.segments()) {
+      const Segment* back = byName(*d.segmentation, s.name);
+      QVERIFY2(back, s.name.c_str());
+      QVERIFY(maskOf(*d.segmentation, *back) == maskOf(made_, s));
+    }
+  }
+
+  void aSegOnAnotherGridIsResampled() {
+    // The same SEG with its frames 2 % wider apart in-plane: no longer on the series' grid.
+    DcmFileFormat ff;
+    QVERIFY(ff.loadFile(segPath_.c_str()).good());
+    DcmItem* shared = nullptr;
+    QVERIFY(ff.getDataset()->findAndGetSequenceItem(DCM_SharedFunctionalGroupsSequence, shared, 0).good());
+    DcmItem* measures = nullptr;
+    QVERIFY(shared->findAndGetSequenceItem(DCM_PixelMeasuresSequence, measures, 0).good());
+    Float64 row = 0, col = 0;
+    measures->findAndGetFloat64(DCM_PixelSpacing, row, 0);
+    measures->findAndGetFloat64(DCM_PixelSpacing, col, 1);
+    QVERIFY(row > 0 && col > 0);
+    const std::string spacing = std::to_string(row * 1.02) + "\\" + std::to_string(col * 1.02);
+    measures->putAndInsertString(DCM_PixelSpacing, spacing.c_str());
+    const std::string wider = dir_.filePath("wider.dcm").toStdString();
+    QVERIFY(ff.saveFile(wider.c_str(), EXS_LittleEndianExplicit).good());
+    const LoadResult r = loadDataSource(folderWith("wider-study", wider));
+    QVERIFY2(r.ok(), r.error.c_str());
+    QCOMPARE(r.datasets.size(), std::size_t(1));
+    const Dataset& d = *r.datasets.front();
+    QVERIFY(d.segmentation);
+    QCOMPARE(int(d.segmentation->segments().size()), 3);
+    bool resampled = false;
+    for (const Warning& w : d.warnings) resampled = resampled || w.code == "resampled";
+    QVERIFY(resampled);
+    // The box grows by the 2 %: its voxel count is within a few percent of 80x80x8 but not equal.
+    const Segment* box = byName(*d.segmentation, "box");
+    QVERIFY(box);
+    const auto m = maskOf(*d.segmentation, *box);
+    const auto count = std::size_t(std::count(m.begin(), m.end(), 1));
+    QVERIFY2(count > 80 * 80 * 8 && count < 80 * 80 * 8 * 1.1, std::to_string(count).c_str());
+  }
+};
+
+QTEST_GUILESS_MAIN(TestDicomSegLoading)
+#include "test_dicomseg_loading.moc"
