@@ -22,7 +22,8 @@ add_library(fivrs_io STATIC
   InfoJson.cpp
   Sha256.cpp
   DatasetWriter.cpp
-  DicomSegLoading.cpp DicomSegLoading.h)
+  DicomSegLoading.cpp DicomSegLoading.h
+  DicomSegExport.cpp DicomSegExport.h)
 fivrs_module_headers(fivrs_io io SUBFOLDERS demo)
 target_link_libraries(fivrs_io PUBLIC fivrs_core fivrs_io_common fivrs_io_nrrd fivrs_io_dicom fivrs_io_dicomseg fivrs_io_adf fivrs_io_nifti
   PRIVATE Qt6::Core nlohmann_json::nlohmann_json OpenSSL::Crypto)

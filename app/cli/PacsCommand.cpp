@@ -5,9 +5,12 @@
 #include <algorithm>
 #include <filesystem>
 #include <iostream>
+#include <cctype>
 #include <map>
+#include <random>
 
 #include "CliFail.h"
+#include "io/DicomSegExport.h"
 #include "io/pacs/PacsClient.h"
 
 const char* const kPacsUsage =
@@ -16,7 +19,9 @@ const char* const kPacsUsage =
     "            [--study-date YYYYMMDD[-YYYYMMDD]] [--modality M] [--accession A] [--description T]\n"
     "            [--study-uid U] [--series-uid S] [--json]\n"
     "       get --study-uid U [--series-uid S] [--move] --out DIR [--json]\n"
-    "       store FILE|FOLDER... [--json]     send DICOM files (C-STORE)\n";
+    "       store FILE|FOLDER... [--json]     send DICOM files (C-STORE)\n"
+    "       store FILE.seg.nrrd --reference DICOM [--json]   send a segmentation as DICOM SEG of the\n"
+    "            series in DICOM (a file or folder of it)\n";
 
 using fivrs::cli::fail;
 namespace pacs = fivrs::pacs;
@@ -33,7 +38,8 @@ struct PacsArgs {
 
 const std::vector<std::string> kValueOptions = {
     "--server", "--aet", "--port", "--timeout", "--level", "--patient-name", "--patient-id", "--birth-date",
-    "--study-date", "--modality", "--accession", "--description", "--study-uid", "--series-uid", "--out"};
+    "--study-date", "--modality", "--accession", "--description", "--study-uid", "--series-uid", "--out",
+    "--reference"};
 
 bool parse(const std::vector<std::string>& args, PacsArgs* out, std::string* error) {
   if (args.empty()) {
@@ -165,14 +171,54 @@ int runGet(pacs::PacsClient& client, const PacsArgs& a) {
   return 0;
 }
 
+bool isSegNrrd(const std::string& p) {
+  std::string lower = fs::path(p).filename().string();
+  std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  return lower.size() >= 9 && lower.compare(lower.size() - 9, 9, ".seg.nrrd") == 0;
+}
+
+// Where the DICOM SEGs written for one store live until they are sent; removed afterwards.
+struct TemporaryFolder {
+  std::string path;
+  bool create(std::string* error) {
+    std::error_code ec;
+    const fs::path base = fs::temp_directory_path(ec);
+    std::random_device random;
+    for (int attempt = 0; attempt < 20 && !ec; ++attempt) {
+      const fs::path p = base / ("fivrs-seg-" + std::to_string(random()));
+      if (fs::create_directory(p, ec)) {
+        path = p.string();
+        return true;
+      }
+    }
+    *error = "cannot make a temporary folder for the DICOM SEG" + (ec ? ": " + ec.message() : std::string());
+    return false;
+  }
+  ~TemporaryFolder() {
+    std::error_code ec;
+    if (!path.empty()) fs::remove_all(path, ec);
+  }
+};
+
 int runStore(pacs::PacsClient& client, const PacsArgs& a) {
   if (a.paths.empty()) return fail("pacs store needs DICOM files or folders to send");
-  for (const std::string& p : a.paths)
-    if (p.size() >= 9 && p.compare(p.size() - 9, 9, ".seg.nrrd") == 0)
-      return fail("'" + p + "': sending a .seg.nrrd needs it written as DICOM SEG first, which fivrs-cli cannot do yet; send DICOM files");
+  std::vector<std::string> dicomPaths, segmentations;
+  for (const std::string& p : a.paths) (isSegNrrd(p) ? segmentations : dicomPaths).push_back(p);
   std::string error;
-  const std::vector<std::string> files = filesUnder(a.paths, &error);
+  std::vector<std::string> files = filesUnder(dicomPaths, &error);
   if (!error.empty()) return fail(error);
+  TemporaryFolder temp;
+  if (!segmentations.empty()) {
+    const std::string reference = value(a, "--reference");
+    if (reference.empty())
+      return fail("'" + segmentations.front() + "': sending a segmentation needs --reference DICOM, the series it was made on");
+    if (!temp.create(&error)) return fail(error);
+    for (std::size_t i = 0; i < segmentations.size(); ++i) {
+      const std::string out = temp.path + "/seg" + std::to_string(i + 1) + ".dcm";
+      if (!fivrs::exportDicomSeg(segmentations[i], reference, out, &error)) return fail(error);
+      files.push_back(out);
+    }
+  }
   pacs::StoreResult result;
   if (!client.store(files, &result, &error)) return fail(error);
   if (a.json) std::cout << nlohmann::json{{"sent", result.sent}, {"failed", result.failed}, {"problems", result.problems}}.dump(2) << "\n";

@@ -99,11 +99,14 @@ bool readSourceSeries(const std::string& path, std::vector<SourceSeries>* out, s
 const SourceSeries* pickSeriesOnGrid(const std::vector<SourceSeries>& candidates, const ImageGeometry& grid,
                                      const std::string& path, std::string* error) {
   std::string why;
+  std::size_t listed = 0;
   for (const SourceSeries& s : candidates) {
     const std::string d = gridDifference(grid, s.grid);
     if (d.empty()) return &s;
-    why += (why.empty() ? "" : "; ") + std::string("series ") + s.seriesUid + ": " + d;
+    // A folder of many series would make the message unreadable: the first three say enough.
+    if (listed++ < 3) why += (why.empty() ? "" : "; ") + std::string("series ") + s.seriesUid + ": " + d;
   }
+  if (listed > 3) why += "; and " + std::to_string(listed - 3) + " more series";
   *error = "the segmentation is not on the grid of the DICOM series in '" + path + "' (segmentation vs series: " +
            why + "); a DICOM SEG must have the voxels of its series: resample the segmentation onto that series first";
   return nullptr;
