@@ -8,11 +8,20 @@
 #include "io/dicom/DicomScanner.h"
 #include "io/dicomseg/DicomSegReader.h"
 #include "io/dicomseg/SegFrameTable.h"
+#include "io/nrrd/SegNrrdStorage.h"
 
 namespace fivrs {
 namespace {
 
 namespace fs = std::filesystem;
+
+// The segments' DICOM codes as Slicer's terminology tags, so saving as seg.nrrd keeps them.
+void keepTerminology(const std::shared_ptr<Segmentation>& segmentation, const dicomseg::SegReadResult& seg) {
+  if (!segmentation || seg.slicerTags.empty()) return;
+  SegNrrdMetadata metadata;
+  for (const auto& [id, tags] : seg.slicerTags) metadata.segmentFields[id]["Tags"] = tags;
+  attachSegNrrdMetadata(segmentation, std::move(metadata));
+}
 
 std::shared_ptr<Dataset> segDataset(const std::string& path, const dicomseg::SegReadResult& seg) {
   auto d = std::make_shared<Dataset>();
@@ -26,6 +35,7 @@ std::shared_ptr<Dataset> segDataset(const std::string& path, const dicomseg::Seg
   d->image = seg.segmentation->layerPtr(0);
   d->segmentation = seg.segmentation;
   d->warnings = seg.warnings;
+  keepTerminology(d->segmentation, seg);
   return d;
 }
 
@@ -61,12 +71,15 @@ void attachSeg(LoadResult& r, const std::string& segPath) {
   }
   if (onGrid.onReferenceGrid) {
     series->segmentation = onGrid.segmentation;
+    keepTerminology(series->segmentation, onGrid);
     return;
   }
   Dataset source = *segDataset(segPath, onGrid);
   std::string error;
   if (!attachSegmentation(*series, source, &error))
     r.rejected.push_back({fs::path(segPath).filename().string(), 1, error});
+  else
+    keepTerminology(series->segmentation, onGrid);
 }
 
 bool mentions(const RejectedInput& rejected, const std::vector<std::string>& paths) {

@@ -134,6 +134,8 @@ SegReadResult readDicomSeg(const std::string& path, const ImageGeometry* referen
   r.seriesDescription = t.seriesDescription;
   r.referencedSeriesUids = t.referencedSeriesUids;
   r.warnings = t.warnings;
+  for (std::size_t i = 0; i < t.segments.size() && i < t.terms.size(); ++i)
+    if (const std::string tags = slicerTagsFromTerms(t.terms[i]); !tags.empty()) r.slicerTags[t.segments[i].id] = tags;
   ImageGeometry grid;
   if (referenceGrid && allOnGrid(t, *referenceGrid)) {
     grid = *referenceGrid;

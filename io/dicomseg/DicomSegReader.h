@@ -4,6 +4,7 @@
 // when the caller has it and every frame lies on it; otherwise it is rebuilt from the frames'
 // positions with the series loader's slice geometry. Segments that overlap go on separate label
 // layers, as 3D Slicer stores them; segments that do not share one.
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -18,6 +19,8 @@ struct SegReadResult {
   std::string seriesUid, studyUid, frameOfReferenceUid, seriesDescription;
   std::vector<std::string> referencedSeriesUids;
   bool onReferenceGrid = false;  // placed on the grid the caller gave
+  // Slicer `Tags` per Segment::id of the segmentation, from the segments' DICOM codes.
+  std::map<std::string, std::string> slicerTags;
   std::vector<Warning> warnings;
   std::string error;
 };

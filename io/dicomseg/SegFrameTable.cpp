@@ -57,6 +57,14 @@ bool checkPixelData(DcmDataset& ds, const std::string& path, std::string* error)
   return true;
 }
 
+SegCode codeOf(CodeSequenceMacro& macro) {
+  OFString scheme, value, meaning;
+  macro.getCodingSchemeDesignator(scheme);
+  macro.getCodeValue(value);
+  macro.getCodeMeaning(meaning);
+  return {scheme.c_str(), value.c_str(), meaning.c_str()};
+}
+
 bool readSegments(DcmSegmentation& doc, SegFrameTable* table, std::map<size_t, int>* byNumber) {
   // Segment numbers are 1..N in DCMTK's model (it renumbers them in file order).
   for (size_t n = 1; n <= doc.getNumberOfSegments(); ++n) {
@@ -77,6 +85,7 @@ bool readSegments(DcmSegmentation& doc, SegFrameTable* table, std::map<size_t, i
     seg.critical = isCriticalByDefault(seg.name);
     (*byNumber)[n] = static_cast<int>(table->segments.size());
     table->segments.push_back(seg);
+    table->terms.push_back({codeOf(s->getSegmentedPropertyCategoryCode()), codeOf(s->getSegmentedPropertyTypeCode())});
   }
   return !table->segments.empty();
 }

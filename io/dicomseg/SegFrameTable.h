@@ -10,6 +10,7 @@
 
 #include "core/Dataset.h"
 #include "core/ImageGeometry.h"
+#include "SegTerminology.h"
 #include "core/Segment.h"
 
 namespace fivrs::dicomseg {
@@ -27,6 +28,7 @@ struct SegFrameTable {
   std::vector<std::string> referencedSeriesUids;  // ReferencedSeriesSequence
   int rows = 0, columns = 0;
   std::vector<Segment> segments;  // name, colour (CIELab -> RGB); layer/label set later
+  std::vector<SegTerms> terms;    // per segment: its category and type codes
   std::vector<SegFrame> frames;
   std::vector<Warning> warnings;
 };

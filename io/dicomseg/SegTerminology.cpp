@@ -45,4 +45,12 @@ SegTerms termsFromSlicerTags(const std::string& tags) {
   return terms;
 }
 
+std::string slicerTagsFromTerms(const SegTerms& terms) {
+  if (!terms.category.valid() || !terms.type.valid()) return {};
+  auto code = [](const SegCode& c) { return c.scheme + "^" + c.value + "^" + c.meaning; };
+  // Slicer's layout: context~category~type~type modifier~anatomic context~region~region modifier.
+  return "TerminologyEntry:Segmentation category and type - DICOM master list~" + code(terms.category) + "~" +
+         code(terms.type) + "~^^~Anatomic codes - DICOM master list~^^~^^|";
+}
+
 }  // namespace fivrs::dicomseg

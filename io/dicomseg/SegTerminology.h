@@ -22,4 +22,8 @@ SegTerms genericTerms();
 // terms for each of the two that is absent or incomplete.
 SegTerms termsFromSlicerTags(const std::string& tags);
 
+// The Slicer `Tags` value that carries these terms ("TerminologyEntry:...|"), so a SEG saved as
+// seg.nrrd keeps what its segments are; empty when neither code is complete.
+std::string slicerTagsFromTerms(const SegTerms& terms);
+
 }  // namespace fivrs::dicomseg

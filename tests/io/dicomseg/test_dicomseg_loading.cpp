@@ -6,6 +6,8 @@
 #include <QtTest>
 
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include <dcmtk/config/osconfig.h>
 #include <dcmtk/dcmdata/dcdeftag.h>
@@ -14,6 +16,7 @@
 
 #include "SegFixture.h"
 #include "io/DataSource.h"
+#include "io/DatasetWriter.h"
 #include "io/InfoJson.h"
 #include "io/dicomseg/DicomSegWriter.h"
 
@@ -91,6 +94,28 @@ class TestDicomSegLoading : public QObject {
       QVERIFY2(back, s.name.c_str());
       QVERIFY(maskOf(*d.segmentation, *back) == maskOf(made_, s));
     }
+  }
+
+  void savedAsSegNrrdTheCodesBecomeSlicerTags() {
+    dicomseg::SegWriteOptions options;
+    options.slicerTags["Segment_1"] = "TerminologyEntry:ctx~SCT^123037004^Anatomical Structure~SCT^12738006^Brain~^^~x~^^~^^|";
+    const std::string coded = dir_.filePath("coded.dcm").toStdString();
+    std::string error;
+    QVERIFY2(dicomseg::writeDicomSeg(made_, kMr, coded, options, &error), error.c_str());
+    const LoadResult r = loadDataSource(folderWith("coded-study", coded));
+    QVERIFY2(r.ok(), r.error.c_str());
+    const std::string out = dir_.filePath("coded.seg.nrrd").toStdString();
+    QVERIFY2(writeDataset(*r.datasets.front(), out, &error), error.c_str());
+    std::ifstream in(out, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    const std::string header = text.str().substr(0, text.str().find("\n\n"));
+    // "bright" carries the code it was written with, the others the generic Tissue.
+    QVERIFY2(header.find("SCT^123037004^Anatomical Structure~SCT^12738006^Brain~") != std::string::npos, header.c_str());
+    QVERIFY2(header.find("SCT^85756007^Tissue~SCT^85756007^Tissue~") != std::string::npos, header.c_str());
+    const LoadResult again = loadDataSource(out);
+    QVERIFY2(again.ok(), again.error.c_str());
+    QVERIFY(byName(*again.datasets.front()->segmentation, "box"));
   }
 
   void aSegOnAnotherGridIsResampled() {
