@@ -48,12 +48,14 @@ std::shared_ptr<Dataset> referencedSeries(const LoadResult& r, const std::vector
 }
 
 // Puts one SEG found in a folder onto its series, or beside them when its series is absent.
-void attachSeg(LoadResult& r, const std::string& segPath) {
+// *segSeries gets the SEG's own series UID (the image reader lists that series as rejected).
+void attachSeg(LoadResult& r, const std::string& segPath, std::vector<std::string>* segSeries) {
   dicomseg::SegReadResult probe = dicomseg::readDicomSeg(segPath);
   if (!probe.segmentation) {
     r.rejected.push_back({fs::path(segPath).filename().string(), 1, probe.error});
     return;
   }
+  segSeries->push_back(probe.seriesUid);
   std::shared_ptr<Dataset> series = referencedSeries(r, probe.referencedSeriesUids);
   if (!series) {
     r.datasets.push_back(segDataset(segPath, probe));
@@ -82,9 +84,12 @@ void attachSeg(LoadResult& r, const std::string& segPath) {
     keepTerminology(series->segmentation, onGrid);
 }
 
-bool mentions(const RejectedInput& rejected, const std::vector<std::string>& paths) {
+// Whether the image reader's rejection is about one of the SEGs (by series, or by file when it
+// could not read one as an image).
+bool aboutSegs(const RejectedInput& rejected, const std::vector<std::string>& paths, const std::vector<std::string>& series) {
+  if (std::find(series.begin(), series.end(), rejected.id) != series.end()) return true;
   for (const std::string& p : paths)
-    if (rejected.reason.find(p) != std::string::npos || rejected.id == fs::path(p).filename().string()) return true;
+    if (rejected.reason.find(p) != std::string::npos) return true;
   return false;
 }
 
@@ -116,13 +121,15 @@ LoadResult readDicomWithSegmentations(const std::string& path, const LoadOptions
   }
   LoadResult r = readDicom(path, options);
   if (segPaths.empty()) return r;
-  // The image reader lists SEG files as unreadable images; they are read here instead.
-  r.rejected.erase(std::remove_if(r.rejected.begin(), r.rejected.end(),
-                                  [&](const RejectedInput& x) { return mentions(x, segPaths); }),
-                   r.rejected.end());
   const bool onlySegs = !r.error.empty() && r.datasets.empty();
   if (onlySegs) r.error.clear();
-  for (const std::string& s : segPaths) attachSeg(r, s);
+  std::vector<std::string> segSeries;
+  const std::size_t imageRejections = r.rejected.size();
+  for (const std::string& s : segPaths) attachSeg(r, s, &segSeries);
+  // The image reader lists the SEGs as objects that are not images; they were read here instead.
+  r.rejected.erase(std::remove_if(r.rejected.begin(), r.rejected.begin() + static_cast<std::ptrdiff_t>(imageRejections),
+                                  [&](const RejectedInput& x) { return aboutSegs(x, segPaths, segSeries); }),
+                   r.rejected.begin() + static_cast<std::ptrdiff_t>(imageRejections));
   if (r.datasets.empty() && r.error.empty())
     r.error = "no loadable image volume or DICOM SEG in '" + path + "'; pick a folder that holds DICOM images";
   return r;

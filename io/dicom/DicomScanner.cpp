@@ -360,6 +360,11 @@ DicomFile DicomScanner::readHeader(const std::string& path, bool keepDataset) {
     f.rescaleType = getString(ds, DCM_RescaleType);
     f.characterSet = getString(ds, DCM_SpecificCharacterSet);
     readPixelDescription(ff, &f);
+    if (f.sopClassUid == UID_SegmentationStorage) {
+      // 1-bit frames of labels, not an image: io/dicomseg reads them onto the series they name.
+      f.notAnImage = "a segmentation (DICOM SEG) of another series";
+      return f;
+    }
     if (!f.hasPixelData) {
       const bool floatPixels = ds.tagExists(DcmTagKey(0x7fe0, 0x0008)) ||
                                ds.tagExists(DcmTagKey(0x7fe0, 0x0009));

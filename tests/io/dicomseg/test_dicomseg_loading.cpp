@@ -18,6 +18,8 @@
 #include "io/DataSource.h"
 #include "io/DatasetWriter.h"
 #include "io/InfoJson.h"
+#include "io/dicom/DicomReader.h"
+#include "io/dicom/DicomScanner.h"
 #include "io/dicomseg/DicomSegWriter.h"
 
 using namespace fivrs;
@@ -116,6 +118,27 @@ class TestDicomSegLoading : public QObject {
     const LoadResult again = loadDataSource(out);
     QVERIFY2(again.ok(), again.error.c_str());
     QVERIFY(byName(*again.datasets.front()->segmentation, "box"));
+  }
+
+  void theScannerListsASegAsNoImage() {
+    // Not an unreadable image (its 1-bit frames fail the image checks): a segmentation.
+    const dicom::DicomFile f = dicom::DicomScanner::readHeader(segPath_);
+    QVERIFY2(f.ok(), f.error.c_str());
+    QVERIFY2(f.notAnImage.find("DICOM SEG") != std::string::npos, f.notAnImage.c_str());
+    std::string error;
+    const auto series = scanDicomSeries(folderWith("browsed", segPath_), nullptr, {}, &error);
+    QVERIFY2(error.empty(), error.c_str());
+    QCOMPARE(series.size(), std::size_t(2));
+    int segs = 0;
+    for (const DicomSeriesInfo& s : series) {
+      if (s.seriesUid == mr_->id) continue;
+      ++segs;
+      QVERIFY(!s.loadable);
+      QCOMPARE(s.warnings.size(), std::size_t(1));
+      QVERIFY2(s.warnings[0].message.find("SEG object with a segmentation (DICOM SEG)") != std::string::npos,
+               s.warnings[0].message.c_str());
+    }
+    QCOMPARE(segs, 1);
   }
 
   void aSegOnAnotherGridIsResampled() {
