@@ -193,6 +193,25 @@ class TestPacsPanel : public QObject {
     QVERIFY(model.storedSeries().empty());
     QVERIFY(!fs::exists(folder));
 
+    // A series opened from files is listed where it is, not copied, and deleting it keeps them.
+    QSignalSpy listed(&model, &PacsModel::storeChanged);
+    model.recordImport(QString::fromStdString(kMrSeries));
+    QVERIFY(listed.wait(10000));
+    const auto imported = model.storedSeries();
+    QCOMPARE(imported.size(), std::size_t(1));
+    QCOMPARE(imported[0].source, std::string("import"));
+    QVERIFY(!imported[0].owned);
+    QCOMPARE(imported[0].files, 20);
+    QVERIFY2(model.removeStudy(QString::fromStdString(imported[0].studyUid), &why), qPrintable(why));
+    QCOMPARE(filesOf(kMrSeries).size(), std::size_t(20));
+    // Folders inside the store are its own: never re-listed as imports (refused at once, no scan).
+    QVERIFY(fs::create_directories(s.effectiveStoreFolder().toStdString() + "/copy"));
+    for (const std::string& f : filesOf(kMrSeries))
+      fs::copy_file(f, s.effectiveStoreFolder().toStdString() + "/copy/" + fs::path(f).filename().string());
+    model.recordImport(s.effectiveStoreFolder() + "/copy");
+    QVERIFY(!model.busy());
+    QVERIFY(model.storedSeries().empty());
+
     // The same port again is refused with the port named.
     PacsModel second(s);
     QVERIFY(!second.receiving());
