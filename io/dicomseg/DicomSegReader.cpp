@@ -24,6 +24,8 @@ int sliceOnGrid(const SegFrame& f, int rows, int columns, const ImageGeometry& g
       std::abs(f.pixelSpacing[0] - g.spacing[1]) > 1e-3 * g.spacing[1])
     return -1;
   const Vec3 ijk = g.physicalToIndex(f.position);
+  for (double v : ijk)
+    if (!std::isfinite(v)) return -1;
   const double k = std::round(ijk[2]);
   if (std::abs(ijk[0]) > 0.1 || std::abs(ijk[1]) > 0.1 || std::abs(ijk[2] - k) > 0.25 || k < 0 || k >= g.dims[2]) return -1;
   return static_cast<int>(k);

@@ -110,6 +110,12 @@ bool readFrame(DcmSegmentation& doc, size_t n, const std::map<size_t, int>& byNu
   Float64 o[6] = {0, 0, 0, 0, 0, 0};
   if (orientation->getImageOrientationPatient(o[0], o[1], o[2], o[3], o[4], o[5]).bad()) return *why = "no ImageOrientationPatient", false;
   for (int i = 0; i < 6; ++i) out->orientation[static_cast<std::size_t>(i)] = o[i];
+  // A grid needs two orthogonal unit directions; anything else would make its index math singular.
+  const double rr = o[0] * o[0] + o[1] * o[1] + o[2] * o[2], cc = o[3] * o[3] + o[4] * o[4] + o[5] * o[5];
+  const double rc = o[0] * o[3] + o[1] * o[4] + o[2] * o[5];
+  if (!(std::abs(rr - 1) < 1e-2) || !(std::abs(cc - 1) < 1e-2) || !(std::abs(rc) < 1e-2))
+    return *why = "ImageOrientationPatient is not two orthogonal unit vectors", false;
+  if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z)) return *why = "ImagePositionPatient is not finite", false;
   Float64 sr = 0, sc = 0;
   if (measures->getPixelSpacing(sr, 0).bad() || measures->getPixelSpacing(sc, 1).bad() || !(sr > 0) || !(sc > 0))
     return *why = "no valid PixelSpacing", false;

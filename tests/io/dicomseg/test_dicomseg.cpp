@@ -201,6 +201,52 @@ class TestDicomSeg : public QObject {
     }
   }
 
+  void degenerateOrientationIsAnError() {
+    DcmFileFormat ff;
+    QVERIFY(ff.loadFile(segPath_.c_str()).good());
+    DcmItem* shared = nullptr;
+    QVERIFY(ff.getDataset()->findAndGetSequenceItem(DCM_SharedFunctionalGroupsSequence, shared, 0).good());
+    DcmItem* plane = nullptr;
+    QVERIFY(shared->findAndGetSequenceItem(DCM_PlaneOrientationSequence, plane, 0).good());
+    plane->putAndInsertString(DCM_ImageOrientationPatient, "0\\0\\0\\0\\0\\0");
+    const std::string flat = dir_.filePath("flat.dcm").toStdString();
+    QVERIFY(ff.saveFile(flat.c_str(), EXS_LittleEndianExplicit).good());
+    for (const ImageGeometry* reference : {static_cast<const ImageGeometry*>(nullptr), &mr_->geometry()}) {
+      const SegReadResult r = readDicomSeg(flat, reference);
+      QVERIFY(!r.segmentation);
+      QVERIFY2(r.error.find(flat) != std::string::npos && r.error.find("orthogonal unit") != std::string::npos, r.error.c_str());
+    }
+  }
+
+  // Damaged headers (bytes overwritten before the pixel data, fixed seed): every read ends in a
+  // segmentation or an error naming the file, never in a crash or an unbounded allocation.
+  void damagedHeadersNeverCrash() {
+    std::ifstream in(segPath_, std::ios::binary);
+    const std::string original((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::size_t headerEnd = original.size() - 256 * 256 * 43 / 8;
+    QVERIFY(headerEnd > 1000 && headerEnd < original.size());
+    std::uint32_t state = 12345;
+    auto next = [&state] { return state = state * 1664525u + 1013904223u; };
+    const std::string damaged = dir_.filePath("damaged.dcm").toStdString();
+    int read = 0, refused = 0;
+    for (int round = 0; round < 150; ++round) {
+      std::string bytes = original;
+      for (int n = 0; n < 1 + round % 8; ++n) bytes[132 + next() % (headerEnd - 132)] = static_cast<char>(next() >> 24);
+      std::ofstream(damaged, std::ios::binary | std::ios::trunc) << bytes;
+      const SegReadResult r = readDicomSeg(damaged, round % 2 ? &mr_->geometry() : nullptr);
+      if (r.segmentation) {
+        ++read;
+        QVERIFY(!r.segmentation->segments().empty());
+        QVERIFY(r.segmentation->geometry().voxelCount() <= 4 * mr_->geometry().voxelCount());
+      } else {
+        ++refused;
+        QVERIFY2(r.error.find(damaged) != std::string::npos, r.error.c_str());
+      }
+    }
+    // With this seed both outcomes occur: damage that DCMTK tolerates, and damage that is refused.
+    QVERIFY(read > 0 && refused > 0);
+  }
+
   void moreFramesThanDataIsAnError() {
     DcmFileFormat ff;
     QVERIFY(ff.loadFile(segPath_.c_str()).good());
