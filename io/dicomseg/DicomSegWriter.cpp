@@ -18,6 +18,7 @@
 
 #include "SegTerminology.h"
 #include "SourceSeries.h"
+#include "core/SegmentationResampler.h"
 #include "io/dicom/DicomLibraries.h"
 
 namespace fivrs::dicomseg {
@@ -176,10 +177,14 @@ bool writeDicomSeg(const Segmentation& segmentation, const std::string& referenc
   if (!checkSegmentation(segmentation, outPath, error)) return false;
   std::vector<SourceSeries> candidates;
   if (!readSourceSeries(referencePath, &candidates, error)) return false;
-  const SourceSeries* source = pickSeriesOnGrid(candidates, segmentation.geometry(), referencePath, error);
+  bool cropped = false;
+  const SourceSeries* source = pickSeriesOnGrid(candidates, segmentation.geometry(), referencePath, &cropped, error);
   if (!source) return false;
-
-  const ImageGeometry& g = segmentation.geometry();
+  // A crop lies on the series' own voxels: putting it back on the whole grid moves no label.
+  std::shared_ptr<Segmentation> uncropped;
+  if (cropped) uncropped = resampleSegmentationOnto(segmentation, source->grid).segmentation;
+  const Segmentation& whole = cropped ? *uncropped : segmentation;
+  const ImageGeometry& g = whole.geometry();
   IODGeneralEquipmentModule::EquipmentInfo equipment("FIVRS", "FIVRS Workstation", "1", "1.0");
   ContentIdentificationMacro content("1", "SEGMENTATION", options.seriesDescription.c_str(), "FIVRS");
   DcmSegmentation* created = nullptr;
@@ -205,8 +210,8 @@ bool writeDicomSeg(const Segmentation& segmentation, const std::string& referenc
              "dimension index", outPath, error))
     return false;
   std::vector<Uint16> numbers;
-  if (!addSharedGroups(*doc, g, outPath, error) || !addSegments(*doc, segmentation, options, outPath, &numbers, error) ||
-      !addFrames(*doc, segmentation, *source, numbers, outPath, error))
+  if (!addSharedGroups(*doc, g, outPath, error) || !addSegments(*doc, whole, options, outPath, &numbers, error) ||
+      !addFrames(*doc, whole, *source, numbers, outPath, error))
     return false;
   addSeriesReference(*doc, *source);
   return !failed(doc->saveFile(outPath.c_str()), "saving", outPath, error);

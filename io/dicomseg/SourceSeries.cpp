@@ -43,6 +43,21 @@ std::string gridDifference(const ImageGeometry& a, const ImageGeometry& b) {
   return why.str();
 }
 
+// Whether `part` has the spacing and directions of `whole`, starts on one of its voxels and
+// lies inside it: a crop of it.
+bool isCropOf(const ImageGeometry& part, const ImageGeometry& whole) {
+  for (int i = 0; i < 3; ++i)
+    if (std::abs(part.spacing[i] - whole.spacing[i]) > 1e-4 * std::max(1.0, std::abs(whole.spacing[i]))) return false;
+  for (int i = 0; i < 9; ++i)
+    if (std::abs(part.direction[i] - whole.direction[i]) > 1e-4) return false;
+  const Vec3 at = whole.physicalToIndex(part.origin);
+  for (int a = 0; a < 3; ++a) {
+    const double lo = std::round(at[a]);
+    if (!std::isfinite(at[a]) || std::abs(at[a] - lo) > 0.01 || lo < 0 || lo + part.dims[a] > whole.dims[a]) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 bool readSourceSeries(const std::string& path, std::vector<SourceSeries>* out, std::string* error) {
@@ -97,17 +112,21 @@ bool readSourceSeries(const std::string& path, std::vector<SourceSeries>* out, s
 }
 
 const SourceSeries* pickSeriesOnGrid(const std::vector<SourceSeries>& candidates, const ImageGeometry& grid,
-                                     const std::string& path, std::string* error) {
+                                     const std::string& path, bool* cropped, std::string* error) {
+  *cropped = false;
+  for (const SourceSeries& s : candidates)
+    if (gridDifference(grid, s.grid).empty()) return &s;
+  for (const SourceSeries& s : candidates)
+    if (isCropOf(grid, s.grid)) return *cropped = true, &s;
   std::string why;
   std::size_t listed = 0;
   for (const SourceSeries& s : candidates) {
     const std::string d = gridDifference(grid, s.grid);
-    if (d.empty()) return &s;
     // A folder of many series would make the message unreadable: the first three say enough.
     if (listed++ < 3) why += (why.empty() ? "" : "; ") + std::string("series ") + s.seriesUid + ": " + d;
   }
   if (listed > 3) why += "; and " + std::to_string(listed - 3) + " more series";
-  *error = "the segmentation is not on the grid of the DICOM series in '" + path + "' (segmentation vs series: " +
+  *error = "the segmentation is not on the grid of the DICOM series in '" + path + "', nor a crop of it (segmentation vs series: " +
            why + "); a DICOM SEG must have the voxels of its series: resample the segmentation onto that series first";
   return nullptr;
 }

@@ -30,8 +30,10 @@ struct SourceSeries {
 bool readSourceSeries(const std::string& path, std::vector<SourceSeries>* series, std::string* error);
 
 // The one of `candidates` whose grid is `grid` (dims, spacing, origin, direction within
-// tolerance); null with *error saying how each differs.
+// tolerance), or failing that one whose voxel lattice holds `grid` as a part (3D Slicer saves a
+// seg.nrrd cropped to its segments' extent): then *cropped is set. Null with *error saying how
+// each differs.
 const SourceSeries* pickSeriesOnGrid(const std::vector<SourceSeries>& candidates, const ImageGeometry& grid,
-                                     const std::string& path, std::string* error);
+                                     const std::string& path, bool* cropped, std::string* error);
 
 }  // namespace fivrs::dicomseg

@@ -181,6 +181,53 @@ class TestDicomSeg : public QObject {
     QVERIFY(!error.empty());
   }
 
+  // Slicer saves seg.nrrd files cropped to the segments' extent: such a crop of the series'
+  // voxels is written on the whole grid; one shifted by half a voxel is refused.
+  void aCropOfTheSeriesGridIsWrittenWhole() {
+    const ImageGeometry& g = mr_->geometry();
+    const Index3 lo{80, 70, 4}, size{100, 100, 12};
+    ImageGeometry part = g;
+    part.dims = size;
+    part.origin = g.indexToPhysical({double(lo[0]), double(lo[1]), double(lo[2])});
+    Segmentation crop(part, made_.layerCount());
+    for (int l = 0; l < made_.layerCount(); ++l)
+      for (int k = 0; k < size[2]; ++k)
+        for (int j = 0; j < size[1]; ++j)
+          for (int i = 0; i < size[0]; ++i)
+            crop.layer(l).data<std::uint8_t>()[part.linearIndex(i, j, k)] =
+                made_.layer(l).data<std::uint8_t>()[g.linearIndex(i + lo[0], j + lo[1], k + lo[2])];
+    crop.segments() = made_.segments();
+    const std::string out = dir_.filePath("crop.dcm").toStdString();
+    std::string error;
+    QVERIFY2(writeDicomSeg(crop, kMr, out, {}, &error), error.c_str());
+    const SegReadResult r = readDicomSeg(out, &g);
+    QVERIFY2(r.segmentation, r.error.c_str());
+    QVERIFY(r.onReferenceGrid);
+    for (const Segment& s : made_.segments()) {
+      const auto whole = maskOf(made_, s), back = maskOf(*r.segmentation, *byName(*r.segmentation, s.name));
+      std::size_t differ = 0, inside = 0;
+      for (int k = 0; k < g.dims[2]; ++k)
+        for (int j = 0; j < g.dims[1]; ++j)
+          for (int i = 0; i < g.dims[0]; ++i) {
+            const bool in = i >= lo[0] && i < lo[0] + size[0] && j >= lo[1] && j < lo[1] + size[1] && k >= lo[2] &&
+                            k < lo[2] + size[2];
+            const std::size_t n = g.linearIndex(i, j, k);
+            differ += back[n] != (in && whole[n]);
+            inside += in && whole[n];
+          }
+      QCOMPARE(differ, std::size_t(0));
+      QVERIFY(inside > 0);
+    }
+    part.origin = g.indexToPhysical({lo[0] + 0.5, double(lo[1]), double(lo[2])});
+    Segmentation shifted(part, 1);
+    shifted.layer(0).data<std::uint8_t>()[0] = 1;
+    Segment one;
+    one.name = "one";
+    shifted.segments().push_back(one);
+    QVERIFY(!writeDicomSeg(shifted, kMr, out, {}, &error));
+    QVERIFY2(error.find("nor a crop of it") != std::string::npos, error.c_str());
+  }
+
   void slicerTerminology() {
     const SegTerms t = termsFromSlicerTags(
         "TerminologyEntry:ctx~SCT^123037004^Anatomical Structure~SCT^113197003^Rib~^^~x~^^~^^|");
