@@ -54,7 +54,11 @@ add_subdirectory(plugins)
 add_subdirectory(vtk_ext)
 add_subdirectory(widgets)
 add_subdirectory(app)
-add_subdirectory(bench)
+# The sanitizer presets skip the benchmarks (no test runs them; they cost a minute of CI).
+option(FIVRS_BUILD_BENCH "Build fivrs-bench" ON)
+if(FIVRS_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
 
 if(FIVRS_BUILD_TESTS)
   enable_testing()
