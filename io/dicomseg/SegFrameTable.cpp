@@ -18,6 +18,7 @@
 
 #include "io/dicom/DcmtkAccess.h"
 #include "io/dicom/DicomLibraries.h"
+#include "io/dicom/DicomScanner.h"
 
 namespace fivrs::dicomseg {
 namespace {
@@ -143,6 +144,16 @@ bool readFrame(DcmSegmentation& doc, size_t n, const std::map<size_t, int>& byNu
 
 bool isDicomSegFile(const std::string& path) {
   dicom::initDicomLibraries();
+  {
+    // DCMTK 3.6.7's loadFileUntilTag crashes on a deflated data set (the shared
+    // transfer-syntax file): those are judged by the scanner's own header pass instead.
+    DcmFileFormat meta;
+    OFString xfer;
+    if (meta.loadFile(path.c_str(), EXS_Unknown, EGL_noChange, 4096, ERM_metaOnly).good() &&
+        meta.getMetaInfo()->findAndGetOFString(DCM_TransferSyntaxUID, xfer).good() &&
+        xfer == UID_DeflatedExplicitVRLittleEndianTransferSyntax)
+      return dicom::DicomScanner::readHeader(path).sopClassUid == UID_SegmentationStorage;
+  }
   DcmFileFormat ff;
   // The SOP class is among the first attributes: stop parsing right after it.
   if (ff.loadFileUntilTag(path.c_str(), EXS_Unknown, EGL_noChange, 4096, ERM_autoDetect, DCM_SOPClassUID).bad()) return false;

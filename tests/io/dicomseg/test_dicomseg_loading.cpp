@@ -16,6 +16,7 @@
 
 #include "SegFixture.h"
 #include "io/DataSource.h"
+#include "io/DicomSegLoading.h"
 #include "io/DatasetWriter.h"
 #include "io/InfoJson.h"
 #include "io/dicom/DicomReader.h"
@@ -57,6 +58,21 @@ class TestDicomSegLoading : public QObject {
     segPath_ = dir_.filePath("made.seg.dcm").toStdString();
     std::string error;
     QVERIFY2(dicomseg::writeDicomSeg(made_, kMr, segPath_, {}, &error), error.c_str());
+  }
+
+  void everyTransferSyntaxFileLoadsAndIsNoSeg() {
+    // The SEG check runs on every DICOM file opened: it must never crash on one (DCMTK 3.6.7's
+    // loadFileUntilTag did on the deflated file) nor call an image a segmentation.
+    const std::string folder = std::string(FIVRS_SHARED_DATA_DIR) + "/dicom-transfer-syntaxes";
+    int files = 0;
+    for (const auto& e : std::filesystem::directory_iterator(folder)) {
+      if (e.path().extension() != ".dcm") continue;
+      ++files;
+      QVERIFY2(!isDicomSegPath(e.path().string()), e.path().c_str());
+      const LoadResult r = loadDataSource(e.path().string());
+      QVERIFY2(r.ok() && !r.datasets.front()->hasSegments(), (e.path().string() + ": " + r.error).c_str());
+    }
+    QVERIFY(files >= 9);
   }
 
   void aSegAloneIsASegmentation() {
