@@ -24,29 +24,17 @@
 #include "io/DataSource.h"
 #include "io/Sha256.h"
 #include "io/pacs/PacsClient.h"
+#include "support/DicomTestFiles.h"
 #include "support/OrthancServer.h"
 
 using namespace fivrs;
 namespace fs = std::filesystem;
+using test::filesUnder;
+using test::voxelHash;
 
 namespace {
 
 const std::string kMrSeries = std::string(FIVRS_SHARED_DATA_DIR) + "/dicom-mr-series";
-
-std::vector<std::string> filesOf(const std::string& folder) {
-  std::vector<std::string> out;
-  for (const auto& e : fs::directory_iterator(folder))
-    if (e.is_regular_file()) out.push_back(e.path().string());
-  std::sort(out.begin(), out.end());
-  return out;
-}
-
-std::string voxelHash(const std::string& path) {
-  const LoadResult r = loadDataSource(path);
-  if (!r.ok() || r.datasets.empty()) return "load failed: " + r.error;
-  const auto& bytes = r.datasets.front()->image->bytes();
-  return sha256Hex(bytes.data(), bytes.size());
-}
 
 }  // namespace
 
@@ -71,7 +59,7 @@ class TestPacsPanel : public QObject {
     QVERIFY2(orthanc_->start(), "Orthanc did not start");
     pacs::StoreResult sent;
     std::string error;
-    QVERIFY2(pacs::PacsClient(orthanc_->server(), {}).store(filesOf(kMrSeries), &sent, &error), error.c_str());
+    QVERIFY2(pacs::PacsClient(orthanc_->server(), {}).store(filesUnder(kMrSeries), &sent, &error), error.c_str());
     QCOMPARE(sent.sent, 20);
   }
 
@@ -176,7 +164,7 @@ class TestPacsPanel : public QObject {
     QSignalSpy pushed(&model, &PacsModel::pushReceived);
     pacs::StoreResult sent;
     std::string error;
-    QVERIFY2(pacs::PacsClient({"FIVRS", "127.0.0.1", static_cast<uint16_t>(s.storagePort)}, {}).store(filesOf(kMrSeries), &sent, &error),
+    QVERIFY2(pacs::PacsClient({"FIVRS", "127.0.0.1", static_cast<uint16_t>(s.storagePort)}, {}).store(filesUnder(kMrSeries), &sent, &error),
              error.c_str());
     QCOMPARE(sent.sent, 20);
     QVERIFY(pushed.wait(10000));
@@ -203,10 +191,10 @@ class TestPacsPanel : public QObject {
     QVERIFY(!imported[0].owned);
     QCOMPARE(imported[0].files, 20);
     QVERIFY2(model.removeStudy(QString::fromStdString(imported[0].studyUid), &why), qPrintable(why));
-    QCOMPARE(filesOf(kMrSeries).size(), std::size_t(20));
+    QCOMPARE(filesUnder(kMrSeries).size(), std::size_t(20));
     // Folders inside the store are its own: never re-listed as imports (refused at once, no scan).
     QVERIFY(fs::create_directories(s.effectiveStoreFolder().toStdString() + "/copy"));
-    for (const std::string& f : filesOf(kMrSeries))
+    for (const std::string& f : filesUnder(kMrSeries))
       fs::copy_file(f, s.effectiveStoreFolder().toStdString() + "/copy/" + fs::path(f).filename().string());
     model.recordImport(s.effectiveStoreFolder() + "/copy");
     QVERIFY(!model.busy());

@@ -11,6 +11,7 @@
 
 #include <filesystem>
 
+#include "support/DicomTestFiles.h"
 #include "support/OrthancServer.h"
 #include "io/DataSource.h"
 #include "io/Sha256.h"
@@ -21,30 +22,17 @@
 using namespace fivrs;
 using namespace fivrs::pacs;
 namespace fs = std::filesystem;
+using test::filesUnder;
+using test::voxelHash;
 
 namespace {
 
 const std::string kMrSeries = std::string(FIVRS_SHARED_DATA_DIR) + "/dicom-mr-series";
 
-std::vector<std::string> filesOf(const std::string& folder) {
-  std::vector<std::string> out;
-  for (const auto& e : fs::recursive_directory_iterator(folder))
-    if (e.is_regular_file()) out.push_back(e.path().string());
-  std::sort(out.begin(), out.end());
-  return out;
-}
-
 int countFiles(const std::string& folder) {
   std::error_code ec;
   if (!fs::is_directory(folder, ec)) return 0;
-  return int(filesOf(folder).size());
-}
-
-std::string voxelHash(const std::string& path) {
-  const LoadResult r = loadDataSource(path);
-  if (!r.ok() || r.datasets.empty()) return "load failed: " + r.error;
-  const auto& bytes = r.datasets.front()->image->bytes();
-  return sha256Hex(bytes.data(), bytes.size());
+  return int(filesUnder(folder).size());
 }
 
 LocalAe ours(uint16_t port = 0) {
@@ -69,7 +57,7 @@ class TestPacsClient : public QObject {
     PacsClient client(o->server(), ours());
     StoreResult sent;
     std::string error;
-    if (!client.store(filesOf(kMrSeries), &sent, &error) || sent.sent != 20) return nullptr;
+    if (!client.store(filesUnder(kMrSeries), &sent, &error) || sent.sent != 20) return nullptr;
     return o;
   }
 
@@ -252,7 +240,7 @@ class TestPacsClient : public QObject {
     PacsClient scanner({"FIVRS", "127.0.0.1", port}, ours());
     QVERIFY2(scanner.echo(&error), error.c_str());
     StoreResult sent;
-    QVERIFY2(scanner.store(filesOf(kMrSeries), &sent, &error), error.c_str());
+    QVERIFY2(scanner.store(filesUnder(kMrSeries), &sent, &error), error.c_str());
     QCOMPARE(sent.sent, 20);
     QTRY_VERIFY_WITH_TIMEOUT(([&] { std::lock_guard<std::mutex> lock(m); return !finished.empty() && finished.back().files == 20; })(), 5000);
     scp.stop();

@@ -13,6 +13,7 @@
 #include "io/DatasetWriter.h"
 #include "io/dicomseg/SegFixture.h"
 #include "io/pacs/PacsClient.h"
+#include "support/DicomTestFiles.h"
 #include "support/OrthancServer.h"
 
 using namespace fivrs;
@@ -20,18 +21,11 @@ using namespace fivrs::pacs;
 using fivrs::segtest::byName;
 using fivrs::segtest::maskOf;
 namespace fs = std::filesystem;
+using test::filesUnder;
 
 namespace {
 
 const std::string kMr = std::string(FIVRS_SHARED_DATA_DIR) + "/dicom-mr-series";
-
-std::vector<std::string> filesOf(const std::string& folder) {
-  std::vector<std::string> out;
-  for (const auto& e : fs::directory_iterator(folder))
-    if (e.is_regular_file()) out.push_back(e.path().string());
-  std::sort(out.begin(), out.end());
-  return out;
-}
 
 LocalAe ours() {
   LocalAe l;
@@ -58,7 +52,7 @@ class TestPacsSeg : public QObject {
     QVERIFY2(orthanc_->start(), qPrintable(orthanc_->log()));
     StoreResult sent;
     std::string error;
-    QVERIFY2(PacsClient(orthanc_->server(), ours()).store(filesOf(kMr), &sent, &error), error.c_str());
+    QVERIFY2(PacsClient(orthanc_->server(), ours()).store(filesUnder(kMr), &sent, &error), error.c_str());
     QCOMPARE(sent.sent, 20);
     const LoadResult r = loadDataSource(kMr);
     QVERIFY2(r.ok(), r.error.c_str());
