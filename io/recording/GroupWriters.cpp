@@ -57,10 +57,12 @@ std::size_t GroupWriter::pendingBytes() const {
 
 std::size_t GroupWriter::pendingRows() const { return columns_.empty() ? 0 : columns_.front()->pendingRows(); }
 
-RemovalWriter::RemovalWriter(H5::H5File& file, const StorageLayout& layout)
+RemovalWriter::RemovalWriter(H5::H5File& file, const StorageLayout& layout, const RecordingMetadata& meta)
     : GroupWriter(file, kRemovalsGroup),
+      colours_(meta),
       ijk_(column(column::kVoxelRemoved, kI32, 3, layout.voxels)),
       label_(column(column::kVoxelLabel, kI32, 0, layout.voxels)),
+      color_(column(column::kVoxelColor, H5::PredType::NATIVE_UINT8, 4, layout.voxels)),
       layer_(column(column::kVoxelLayer, kI32, 0, layout.voxels)),
       time_(column(column::kVoxelTimeStamp, kF64, 0, layout.voxelTimes)),
       index_(column(column::kEventIndex, kU64, 0, layout.voxels)) {}
@@ -69,6 +71,7 @@ void RemovalWriter::add(const sim::VoxelRemoval& r) {
   const int32_t ijk[3] = {r.i, r.j, r.k};
   ijk_->add(ijk);
   label_->add(&r.label);
+  color_->add(colours_.of(r.layer, r.label).data());
   layer_->add(&r.layer);
   time_->add(&r.time);
   index_->add(&r.eventIndex);

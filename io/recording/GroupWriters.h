@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "Hdf5Column.h"
+#include "MetadataV3.h"
 #include "StorageLayout.h"
 #include "sim/streams/SimulationOutput.h"
 
@@ -41,15 +42,17 @@ class GroupWriter {
   std::vector<std::unique_ptr<Hdf5Column>> columns_;
 };
 
-// voxels_removed: voxel_removed (K,3) int32, voxel_label, voxel_time_stamp, event_index; and
+// voxels_removed: voxel_removed (K,3) int32, voxel_label, voxel_color (K,4) uint8 RGBA of the
+// segment (colours from the metadata's segment table), voxel_time_stamp, event_index; and
 // (extension) voxel_layer, which with voxel_label names the segment on multi-layer segmentations.
 class RemovalWriter : public GroupWriter {
  public:
-  RemovalWriter(H5::H5File& file, const StorageLayout& layout);
+  RemovalWriter(H5::H5File& file, const StorageLayout& layout, const RecordingMetadata& meta);
   void add(const sim::VoxelRemoval& r);
 
  private:
-  Hdf5Column *ijk_, *label_, *layer_, *time_, *index_;
+  VoxelColours colours_;
+  Hdf5Column *ijk_, *label_, *color_, *layer_, *time_, *index_;
 };
 
 // voxels_restored (extension): voxel_restored (K,3), voxel_label, voxel_layer, time_stamp and

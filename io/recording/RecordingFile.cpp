@@ -52,8 +52,9 @@ void RecordingFile::create(const RecordingMetadata& meta, int fileIndex, const F
     file_ = std::make_unique<H5::H5File>(path_, H5F_ACC_EXCL, H5::FileCreatPropList::DEFAULT, access);
     open_ = true;
     writeMetadata(*file_, meta, fileIndex, currentUtc());
+    writeMetadataV3(*file_, meta, options.camera);
     const StorageLayout& s = options.storage;
-    removals_ = std::make_unique<RemovalWriter>(*file_, s);
+    removals_ = std::make_unique<RemovalWriter>(*file_, s, meta);
     restorations_ = std::make_unique<RestorationWriter>(*file_, s);
     burrs_ = std::make_unique<BurrWriter>(*file_, s);
     events_ = std::make_unique<EventWriter>(*file_, s);

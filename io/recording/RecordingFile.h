@@ -20,6 +20,7 @@
 
 #include "GazeWriter.h"
 #include "GroupWriters.h"
+#include "MetadataV3.h"
 #include "RecordingMetadata.h"
 #include "StorageLayout.h"
 #include "VisionWriter.h"
@@ -37,6 +38,7 @@ struct FileOptions {
   bool gaze = false;  // the /gaze_data groups (a session with an eye tracker)
   int cameraWidth = 0, cameraHeight = 0;  // /vision_data for frames of this size; 0: none
   CameraCompression cameraCompression = kDefaultCameraCompression;
+  RecordingCameraModel camera;  // /metadata_v3's camera (MetadataV3.h)
 };
 
 // The disk (or the file size limit) has no room for the reserve: nothing was written that could

@@ -31,6 +31,16 @@ inline constexpr const char* kPupilGroupPrefix = "/gaze_data/pupil_";  // + eye 
 // Recording cameras (only in files of sessions that record them, VisionWriter.h): l_img, r_img,
 // segm (N,H,W,3) uint8, depth (N,H,W) float32, time (N).
 inline constexpr const char* kVisionGroup = "/vision_data/continuous_data";
+// FIVRS v3 metadata (MetadataV3.h): datasets camera_intrinsic, camera_extrinsic, baseline,
+// voxel_volume (attribute units), README.
+inline constexpr const char* kMetadataV3Group = "/metadata_v3";
+namespace v3 {
+inline constexpr const char* kCameraIntrinsic = "camera_intrinsic";
+inline constexpr const char* kCameraExtrinsic = "camera_extrinsic";
+inline constexpr const char* kBaseline = "baseline";
+inline constexpr const char* kVoxelVolume = "voxel_volume";
+inline constexpr const char* kReadme = "README";
+}  // namespace v3
 
 // Dataset (column) names inside the groups above: the writers create them, the readers open them
 // by these names and nothing else.
@@ -39,6 +49,7 @@ inline constexpr const char* kTimeStamp = "time_stamp";  // every group's time, 
 inline constexpr const char* kVoxelRemoved = "voxel_removed";  // (N,3) i,j,k of the anatomy grid
 inline constexpr const char* kVoxelRestored = "voxel_restored";  // (N,3), extension
 inline constexpr const char* kVoxelLabel = "voxel_label";
+inline constexpr const char* kVoxelColor = "voxel_color";  // (N,4) uint8 RGBA of the segment
 inline constexpr const char* kVoxelLayer = "voxel_layer";
 inline constexpr const char* kVoxelTimeStamp = "voxel_time_stamp";
 inline constexpr const char* kEventIndex = "event_index";

@@ -308,6 +308,12 @@ bool SessionRecorder::openFile(double startTime) {
   fileOptions.cameraWidth = options_.cameraWidth;
   fileOptions.cameraHeight = options_.cameraHeight;
   fileOptions.cameraCompression = options_.cameraCompression;
+  fileOptions.camera = options_.camera;
+  if (options_.cameraWidth > 0 && options_.cameraHeight > 0) {
+    fileOptions.camera.width = options_.cameraWidth;
+    fileOptions.camera.height = options_.cameraHeight;
+    fileOptions.camera.imagesRecorded = true;
+  }
   // An index whose file exists belongs to someone else (the id was free at start()): skip it
   // rather than overwrite it.
   for (int attempt = 0; attempt < 1000; ++attempt) {

@@ -24,6 +24,7 @@
 
 #include "CameraCompression.h"
 #include "CameraQueue.h"
+#include "MetadataV3.h"
 #include "RecordingMetadata.h"
 #include "StorageLayout.h"
 #include "sim/streams/GazeQueue.h"
@@ -61,6 +62,9 @@ struct RecorderOptions {
   // this size, fed through cameraInput(). 0: no cameras.
   int cameraWidth = 0, cameraHeight = 0;
   CameraCompression cameraCompression = kDefaultCameraCompression;  // ChunkCompressor.h says what each costs
+  // The camera /metadata_v3 describes (MetadataV3.h): its view angle and stereo base; its size is
+  // cameraWidth x cameraHeight when cameras are recorded.
+  RecordingCameraModel camera;
   // Called on the recorder thread (or in start()) with the message lastError() then returns.
   std::function<void(const std::string&)> onError;
 };

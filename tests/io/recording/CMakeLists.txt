@@ -40,3 +40,8 @@ set_tests_properties(test_gaze_segments PROPERTIES TIMEOUT 120)
 add_test(NAME test_gaze_segments_h5py
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_recording.py
           --vision-writer $<TARGET_FILE:test_gaze_segments> --cli $<TARGET_FILE:fivrs-cli>)
+
+# The FIVRS v3 fields (/metadata_v3, voxel_color) of the recorder's files, read back with HDF5.
+fivrs_add_test(test_recording_v3
+  SOURCES test_recording_v3.cpp SyntheticSession.h SyntheticSession.cpp
+  LIBS fivrs_io_recording)

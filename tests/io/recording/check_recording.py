@@ -30,6 +30,7 @@ POSES = "physics_data/continuous_data/high_frequency_poses/"
 SCHEMA = {
     PD + "voxels_removed/voxel_removed": ("i4", (3,)),
     PD + "voxels_removed/voxel_label": ("i4", ()),
+    PD + "voxels_removed/voxel_color": ("u1", (4,)),
     PD + "voxels_removed/voxel_layer": ("i4", ()),
     PD + "voxels_removed/voxel_time_stamp": ("f8", ()),
     PD + "voxels_removed/event_index": ("u8", ()),
