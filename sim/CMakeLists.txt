@@ -9,7 +9,7 @@ add_subdirectory(metrics)
 
 add_library(fivrs_sim STATIC
   SimulationPublisher.cpp
-  MaterialGrid.cpp SphereShell.cpp BurrContact.cpp ShaftCollision.cpp CriticalProximity.cpp
+  MaterialGrid.cpp SphereShell.cpp BurrContact.cpp ShaftCollision.cpp CriticalProximity.cpp CriticalDistanceField.cpp
   StrokeHistory.cpp DrillSimulation.cpp SimulationThread.cpp Scenario.cpp ScenarioRunner.cpp OccupancyMirror.cpp
   DrillSoundSynth.cpp
   CtMaterials.cpp CtMaterials.h)

@@ -30,6 +30,12 @@ struct DrillParameters {
   double criticalMarginMm = 1.0;       // warn when the burr surface comes this close
   double warningHysteresisMm = 0.1;    // and stop warning beyond margin + hysteresis
   bool virtualFixture = false;         // critical voxels cannot be removed
+  // A virtual fixture by distance instead of the voxel check: within this distance (mm, burr
+  // surface to a critical structure; 0 = off) a spring pushes the device away from the nearest
+  // structure, F = stiffness * (distance - d) along the direction from the structure to the
+  // burr, before the burr reaches it. Uses the live distance field (CriticalDistanceField.h).
+  double distanceFixtureMm = 0.0;
+  double distanceFixtureStiffnessNPerMm = 0.6;
 
   int maxUndoStrokes = 32;
   // Voxel entries the undo history keeps over all its strokes, allocated when the session starts

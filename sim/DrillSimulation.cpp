@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 
 namespace fivrs::sim {
 
@@ -33,6 +34,49 @@ DrillSimulation::DrillSimulation(const Dataset& anatomy, const DrillParameters& 
   violatedThisStroke_.assign(n, 0);
   contact_.setProtectCritical(params_.virtualFixture);
   state_.burrSpec = contact_.burr();
+  std::size_t critical = 0;
+  for (const SegmentMaterial& m : grid_.segments()) critical += m.critical;
+  state_.criticalDistanceCount = uint8_t(std::min(critical, DrillState::kMaxCriticalDistances));
+  std::fill(std::begin(state_.criticalDistanceMm), std::end(state_.criticalDistanceMm),
+            std::numeric_limits<float>::infinity());
+  // Up to a second on a large anatomy: drilling starts meanwhile, with the warnings of
+  // CriticalProximity, and the distances arrive when it is done.
+  distanceBuild_ = std::async(std::launch::async, [this] {
+    return std::unique_ptr<const CriticalDistanceField>(new CriticalDistanceField(grid_));
+  });
+}
+
+void DrillSimulation::waitForCriticalDistances() {
+  if (!distances_ && distanceBuild_.valid()) distances_ = distanceBuild_.get();
+}
+
+Vec3 DrillSimulation::distanceFixtureForce(const Vec3& proxy) const {
+  Vec3 f{0, 0, 0};
+  if (params_.distanceFixtureMm <= 0 || !distances_) return f;
+  const double radius = contact_.burr().radiusMm();
+  for (std::size_t t = 0; t < distances_->segments().size(); ++t) {
+    const CriticalDistanceField::Nearest n = distances_->nearest(t, proxy, radius);
+    if (!(n.distanceMm < params_.distanceFixtureMm)) continue;
+    const Vec3 away = minus(proxy, n.point);
+    const double l = length(away);
+    if (l < 1e-9) continue;  // the burr centre on a voxel centre: no direction to push in
+    f = plus(f, scaled(away, params_.distanceFixtureStiffnessNPerMm * (params_.distanceFixtureMm - n.distanceMm) / l));
+  }
+  return f;
+}
+
+void DrillSimulation::updateCriticalDistances(const Vec3& proxy) {
+  if (!distances_) {
+    if (!distanceBuild_.valid() || distanceBuild_.wait_for(std::chrono::seconds(0)) != std::future_status::ready)
+      return;
+    distances_ = distanceBuild_.get();
+  }
+  const int t = distances_->distances(proxy, contact_.burr().radiusMm(), state_.criticalDistanceMm);
+  // Beyond the warning reach CriticalProximity knows no nearest structure; the field always does.
+  if (t >= 0 && state_.nearestCriticalSegment < 0) {
+    state_.nearestCriticalSegment = distances_->segments()[std::size_t(t)];
+    state_.nearestCriticalMm = state_.criticalDistanceMm[t];
+  }
 }
 
 void DrillSimulation::setBurr(const Burr& burr) {
@@ -152,6 +196,7 @@ const DrillState& DrillSimulation::step(const DrillInput& input) {
                      std::sin(2 * kPi * params_.vibrationFrequencyHz * state_.time);
     total = plus(total, scaled(dir, a));
   }
+  total = plus(total, distanceFixtureForce(proxy));
   total = clampedTo(total, params_.maxForceN);
 
   state_.goal = input.goal;
@@ -168,6 +213,7 @@ const DrillState& DrillSimulation::step(const DrillInput& input) {
                                        params_.criticalMarginMm + params_.warningHysteresisMm, criticalDistance_);
   state_.nearestCriticalSegment = nearest;
   state_.nearestCriticalMm = nearest >= 0 ? criticalDistance_[nearest] : 1e9;
+  updateCriticalDistances(proxy);
   updateWarnings();
 
   publisher_.publish(state_);

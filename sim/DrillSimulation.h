@@ -3,10 +3,12 @@
 // removal at a physical rate, force, shaft contact, critical-structure warnings, and every
 // change published to the subscribed channels. Runs on one thread (SimulationThread, or a
 // headless caller); it allocates nothing per tick once warm.
+#include <future>
 #include <memory>
 #include <vector>
 
 #include "BurrContact.h"
+#include "CriticalDistanceField.h"
 #include "CriticalProximity.h"
 #include "sim/streams/DrillInput.h"
 #include "DrillParameters.h"
@@ -46,6 +48,13 @@ class DrillSimulation : private MaterialChangeSink {
   std::size_t undoLastStroke();
   // Gives back everything removed since the session started.
   std::size_t reset();
+  // Blocks until the distance field (built in the background from the constructor on) is ready,
+  // so that every tick's critical distances are known: headless runs call it before the first
+  // tick, which makes their recordings the same from run to run.
+  void waitForCriticalDistances();
+  // The field, once built (null before): which segment each critical distance is of.
+  const CriticalDistanceField* criticalDistanceField() const { return distances_.get(); }
+
   // Delivers everything held back (call once at the end of a run).
   void finish() { publisher_.drain(); }
 
@@ -74,6 +83,8 @@ class DrillSimulation : private MaterialChangeSink {
   void publishEvent(SimEventKind kind, int segment = -1, double value = 0.0);
   void updateDrillSwitch(const DrillInput& input);
   void updateWarnings();
+  void updateCriticalDistances(const Vec3& proxy);
+  Vec3 distanceFixtureForce(const Vec3& proxy) const;  // grid frame
   bool restoreVoxel(std::size_t voxel, uint8_t occupancy);
 
   DrillParameters params_;
@@ -99,6 +110,9 @@ class DrillSimulation : private MaterialChangeSink {
   std::vector<uint8_t> violatedThisStroke_;
   std::size_t warnings_ = 0;
   double maxForce_ = 0.0;
+  // Last: destroyed first, so that a build still running finishes before grid_ goes away.
+  std::unique_ptr<const CriticalDistanceField> distances_;
+  std::future<std::unique_ptr<const CriticalDistanceField>> distanceBuild_;
 };
 
 }  // namespace fivrs::sim

@@ -9,6 +9,8 @@ ScenarioRunSummary runScenario(DrillSimulation& sim, const Scenario& scenario, c
   params.rateHz = scenario.rateHz;
   sim.setParameters(params);
   for (const auto& c : options.channels) sim.subscribe(c);
+  // A script is repeatable: its distances are known from the first tick on.
+  sim.waitForCriticalDistances();
 
   // Ticks up to and including the last waypoint's time.
   const uint64_t ticks = uint64_t(std::floor(scenario.duration() * scenario.rateHz + 1e-9)) + 1;

@@ -42,6 +42,15 @@ struct RecordedState {
   Vec3 torque{0, 0, 0};
 };
 
+// /physics_data/continuous_data/critical_distance: the burr surface's distance to each critical
+// structure at the pose rate (+inf where not yet known). Empty in recordings made before it.
+struct CriticalDistanceSeries {
+  std::vector<std::string> segments;  // structure names, in column order
+  std::vector<double> time;
+  std::vector<float> distanceMm;      // time.size() x segments.size(), row by row
+  float at(std::size_t row, std::size_t structure) const { return distanceMm[row * segments.size() + structure]; }
+};
+
 struct Recording {
   RecordingMetadata meta;  // the first file's; meta.segments resolves segment indices
   // layer and segmentIndex are filled from voxel_layer and the segment table.
@@ -54,6 +63,7 @@ struct Recording {
   // Every file starts with the burr then mounted, so two equal rows in a row (at a file start)
   // are not a change.
   std::vector<BurrSample> burrChanges;
+  CriticalDistanceSeries criticalDistance;
   // /gaze_data (empty without an eye tracker), sorted by time; pupil holds every eye.
   std::vector<sim::GazeSample> gaze;
   std::vector<sim::PupilSample> pupil;

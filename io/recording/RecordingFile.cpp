@@ -63,6 +63,7 @@ void RecordingFile::create(const RecordingMetadata& meta, int fileIndex, const F
     drillPoses_ = std::make_unique<PoseWriter>(*file_, kDrillPose, s);
     burrPoses_ = std::make_unique<PoseWriter>(*file_, kBurrPose, s, drillPoses_->time());
     wrenches_ = std::make_unique<WrenchWriter>(*file_, s, drillPoses_->time());
+    criticalDistances_ = std::make_unique<CriticalDistanceWriter>(*file_, meta, s, drillPoses_->time());
     cameraPoses_ = std::make_unique<PoseWriter>(*file_, kCameraPose, s);
     if (options.gaze) gaze_ = std::make_unique<GazeGroups>(*file_, s);
     if (options.cameraWidth > 0 && options.cameraHeight > 0)
@@ -91,7 +92,7 @@ RecordingFile::~RecordingFile() {
 }
 
 std::vector<GroupWriter*> RecordingFile::writers() const {
-  std::vector<GroupWriter*> all{drillPoses_.get(), burrPoses_.get(), cameraPoses_.get(), wrenches_.get(),
+  std::vector<GroupWriter*> all{drillPoses_.get(), burrPoses_.get(), cameraPoses_.get(), wrenches_.get(), criticalDistances_.get(),
                                 removals_.get(),   restorations_.get(), burrs_.get(),    events_.get()};
   if (gaze_)
     for (GroupWriter* w : gaze_->writers()) all.push_back(w);
@@ -102,6 +103,7 @@ void RecordingFile::add(const sim::DrillState& s) {
   drillPoses_->add(s.time, s.goal);
   burrPoses_->add(s.time, s.burr);
   wrenches_->add(s.time, s.force, s.torque);
+  criticalDistances_->add(s);
 }
 
 bool RecordingFile::add(const CameraFrame& frame) {

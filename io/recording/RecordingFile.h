@@ -18,6 +18,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "CriticalDistanceWriter.h"
 #include "GazeWriter.h"
 #include "GroupWriters.h"
 #include "MetadataV3.h"
@@ -59,7 +60,7 @@ class RecordingFile {
 
   void add(const sim::VoxelRemoval& r) { removals_->add(r); }
   void add(const sim::VoxelRestoration& r) { restorations_->add(r); }
-  void add(const sim::DrillState& s);  // drill_pose, burr_pose, drill_force_feedback
+  void add(const sim::DrillState& s);  // drill_pose, burr_pose, drill_force_feedback, critical_distance
   void addEvent(double time, const std::string& kind, const std::string& value, double number) {
     events_->add(time, kind, value, number);
   }
@@ -112,6 +113,7 @@ class RecordingFile {
   std::unique_ptr<WrenchWriter> wrenches_;
   std::unique_ptr<EventWriter> events_;
   std::unique_ptr<PoseWriter> drillPoses_, burrPoses_, cameraPoses_;
+  std::unique_ptr<CriticalDistanceWriter> criticalDistances_;
   std::unique_ptr<GazeGroups> gaze_;  // null without an eye tracker
   std::unique_ptr<VisionWriter> vision_;  // null without cameras
 };

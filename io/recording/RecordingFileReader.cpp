@@ -188,6 +188,53 @@ void readPoses(const H5::H5File& f, const std::string& path, const char* object,
   noteUneven(g, path, out);
 }
 
+// The names in critical_distance's `segments` attribute (a 1-D string array, or empty).
+std::vector<std::string> structureNames(const H5::H5File& f, const std::string& path) {
+  H5::Group group = f.openGroup(kCriticalDistanceGroup);
+  if (!group.attrExists(kCriticalDistanceSegmentsAttribute)) return {};
+  H5::Attribute a = group.openAttribute(kCriticalDistanceSegmentsAttribute);
+  H5::DataSpace space = a.getSpace();
+  if (space.getSimpleExtentType() == H5S_NULL) return {};
+  if (a.getTypeClass() != H5T_STRING || space.getSimpleExtentNdims() != 1)
+    throw std::runtime_error(path + ": " + kCriticalDistanceGroup + " has a `segments` attribute that is not a list of names");
+  hsize_t n = 0;
+  space.getSimpleExtentDims(&n);
+  const H5::StrType type = a.getStrType();
+  if (type.isVariableStr()) {
+    std::vector<char*> raw(n, nullptr);
+    H5::StrType memType(H5::PredType::C_S1, H5T_VARIABLE);
+    a.read(memType, raw.data());
+    std::vector<std::string> names;
+    for (char* c : raw) names.emplace_back(c ? c : "");
+    H5::DataSet::vlenReclaim(raw.data(), memType, space);
+    return names;
+  }
+  const std::size_t bytes = type.getSize();
+  std::vector<char> raw(n * bytes);
+  a.read(fixedStringType(bytes), raw.data());
+  return splitFixed(raw, bytes, n);
+}
+
+// critical_distance, when the recording has it (older ones do not). Files of one session share
+// the structures: a file that names others is reported, its rows skipped.
+void readCriticalDistance(const H5::H5File& f, const std::string& path, Recording& out) {
+  if (!pathExists(f, kCriticalDistanceGroup)) return;
+  const std::vector<std::string> names = structureNames(f, path);
+  CriticalDistanceSeries& series = out.criticalDistance;
+  if (series.time.empty() && series.segments.empty()) series.segments = names;
+  if (names != series.segments) {
+    out.warnings.push_back(path + ": its critical_distance names other structures than the session's first file; skipped");
+    return;
+  }
+  if (names.empty()) return;
+  GroupReader g(f, path, kCriticalDistanceGroup);
+  const auto d = g.numbers<float>(column::kDistanceMm, names.size(), H5::PredType::NATIVE_FLOAT);
+  const auto time = g.numbers<double>(column::kTimeStamp, 0, H5::PredType::NATIVE_DOUBLE);
+  series.time.insert(series.time.end(), time.begin(), time.begin() + long(g.rows()));
+  series.distanceMm.insert(series.distanceMm.end(), d.begin(), d.begin() + long(g.rows() * names.size()));
+  noteUneven(g, path, out);
+}
+
 // /gaze_data/gaze and every /gaze_data/pupil_<eye>, when the session had an eye tracker.
 void readGaze(const H5::H5File& f, const std::string& path, Recording& out) {
   if (!pathExists(f, kGazeDataGroup)) return;
@@ -262,6 +309,7 @@ void readFileRows(const H5::H5File& f, const std::string& path, const RecordingM
     readPoses(f, path, kDrillPose, out.drillPoses, out);
     readPoses(f, path, kBurrPose, out.burrPoses, out);
     readPoses(f, path, kCameraPose, out.cameraPoses, out);
+    readCriticalDistance(f, path, out);
     readGaze(f, path, out);
   } catch (const H5::Exception& e) {
     throw std::runtime_error(path + ": cannot read (" + hdf5ErrorText(e) + ")");

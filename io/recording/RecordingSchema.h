@@ -24,6 +24,9 @@ inline constexpr const char* kPosesGroup = "/physics_data/continuous_data/high_f
 inline constexpr const char* kDrillPose = "drill_pose";    // DrillState.goal (the device)
 inline constexpr const char* kBurrPose = "burr_pose";      // DrillState.burr (the proxy)
 inline constexpr const char* kCameraPose = "camera_pose";  // the session's view (head) camera, per frame
+// Burr surface to each critical segment at the pose rate (CriticalDistanceWriter.h).
+inline constexpr const char* kCriticalDistanceGroup = "/physics_data/continuous_data/critical_distance";
+inline constexpr const char* kCriticalDistanceSegmentsAttribute = "segments";
 // Eye tracking (only in files of sessions with an eye tracker, GazeWriter.h).
 inline constexpr const char* kGazeDataGroup = "/gaze_data";
 inline constexpr const char* kGazeGroup = "/gaze_data/gaze";
@@ -61,6 +64,7 @@ inline constexpr const char* kKind = "kind";
 inline constexpr const char* kValue = "value";
 inline constexpr const char* kValueNumber = "value_number";
 inline constexpr const char* kPose = "pose";  // (N,7) x, y, z, qx, qy, qz, qw
+inline constexpr const char* kDistanceMm = "distance_mm";  // critical_distance: (N,S) float32
 inline constexpr const char* kNormPos = "norm_pos";
 inline constexpr const char* kConfidence = "confidence";
 inline constexpr const char* kGazePoint3d = "gaze_point_3d";

@@ -1,6 +1,7 @@
 #pragma once
 // What the drilling simulation publishes, tick by tick, to its consumers (render thread,
 // recorder, audio, metrics). Plain structs, copied through lock-free rings (SpscRing.h).
+#include <cstddef>
 #include <cstdint>
 
 #include "Burr.h"
@@ -52,6 +53,12 @@ struct DrillState {
   double removedVolumeMm3 = 0.0;     // session total, fractional
   double nearestCriticalMm = 1e9;    // burr surface to the nearest critical voxel centre
   int32_t nearestCriticalSegment = -1;
+  // The burr surface's distance (mm) to each critical segment, in segment-table order of the
+  // critical ones (the first kMaxCriticalDistances): the recording's critical_distance row.
+  // +inf until the distance field is ready (built in the background when the session starts).
+  static constexpr std::size_t kMaxCriticalDistances = 16;
+  float criticalDistanceMm[kMaxCriticalDistances] = {};
+  uint8_t criticalDistanceCount = 0;  // entries of criticalDistanceMm in use
 };
 
 enum class SimEventKind : uint8_t {

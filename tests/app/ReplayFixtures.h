@@ -57,6 +57,7 @@ inline std::string recordSession(const Dataset& anatomy, const RecordOptions& o,
   params.rateHz = scenario.rateHz;
   simulation.setParameters(params);
   simulation.setBackpressure(sim::Backpressure::Wait);
+  simulation.waitForCriticalDistances();  // every tick's critical_distance known: repeatable files
   sim::ChannelOptions channelOptions;
   channelOptions.occupancy = false;
   auto channel = std::make_shared<sim::SimulationChannel>(channelOptions);

@@ -94,6 +94,9 @@ class TestTickAllocations : public QObject {
     auto block = test::makeBlock(
         16.0, 0.2, [](double, double y, double z) { return y >= 10.5 && y <= 11.5 && z >= 6 && z <= 10; });
     DrillSimulation sim(*block);
+    // The distance field is built on its own thread when the session starts (it allocates, and its
+    // future is released on the tick that takes it up, once): not part of a warm tick.
+    sim.waitForCriticalDistances();
     ChannelOptions small;
     // Undo and reset publish every voxel they give back at once: the rings and their hold-back
     // room must hold that burst (the defaults hold 1.3 M changes), so these two are larger.

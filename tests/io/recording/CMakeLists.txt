@@ -45,3 +45,8 @@ add_test(NAME test_gaze_segments_h5py
 fivrs_add_test(test_recording_v3
   SOURCES test_recording_v3.cpp SyntheticSession.h SyntheticSession.cpp
   LIBS fivrs_io_recording)
+
+# critical_distance: a row per drill state across batch files, read back by the session reader.
+fivrs_add_test(test_critical_distance_recording
+  SOURCES test_critical_distance_recording.cpp SyntheticSession.h SyntheticSession.cpp
+  LIBS fivrs_io_recording)
