@@ -8,16 +8,18 @@ add_library(fivrs_cli_light STATIC
   CliFail.h
   DataCommands.cpp DataCommands.h
   PacsCommand.cpp PacsCommand.h
-  EditCommand.cpp EditCommand.h)
+  EditCommand.cpp EditCommand.h
+  BatchCommand.cpp BatchCommand.h)
 fivrs_module_headers(fivrs_cli_light app/cli)
-target_link_libraries(fivrs_cli_light PUBLIC fivrs_editor fivrs_io fivrs_io_pacs PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(fivrs_cli_light PUBLIC fivrs_batch fivrs_editor fivrs_io fivrs_io_pacs PRIVATE nlohmann_json::nlohmann_json)
 
 # Every command, for the tests that run them in-process.
 add_library(fivrs_cli_commands STATIC
   RenderCommand.cpp RenderCommand.h
   DrillCommand.cpp DrillCommand.h
   ReplayCommand.cpp ReplayCommand.h
-  MetricsCommand.cpp MetricsCommand.h)
+  MetricsCommand.cpp MetricsCommand.h
+  StudyTable.cpp StudyTable.h StudyCommand.cpp StudyCommand.h)
 fivrs_module_headers(fivrs_cli_commands app/cli)
 target_link_libraries(fivrs_cli_commands PUBLIC fivrs_cli_light fivrs_engine fivrs_io fivrs_sim fivrs_sim_metrics fivrs_io_replay fivrs_vtk
   PRIVATE nlohmann_json::nlohmann_json)

@@ -12,7 +12,7 @@
 namespace fivrs::cli {
 
 bool isHeavyCommand(const std::string& command) {
-  return command == "render" || command == "drill" || command == "replay" || command == "metrics";
+  return command == "render" || command == "drill" || command == "replay" || command == "metrics" || command == "study";
 }
 
 int runHeavyCommand(const std::string& command, const std::vector<std::string>& args) {

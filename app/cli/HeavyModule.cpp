@@ -11,6 +11,7 @@
 #include "MetricsCommand.h"
 #include "RenderCommand.h"
 #include "ReplayCommand.h"
+#include "StudyCommand.h"
 
 extern "C" __attribute__((visibility("default"))) int fivrs_cli_run_heavy(const char* command, int argc,
                                                                           const char* const* argv) {
@@ -22,6 +23,7 @@ extern "C" __attribute__((visibility("default"))) int fivrs_cli_run_heavy(const 
     if (name == "drill") return runDrill(args);
     if (name == "replay") return runReplay(args);
     if (name == "metrics") return runMetrics(args);
+    if (name == "study") return runStudy(args);
     return fail("unknown command '" + name + "'; see fivrs-cli --help");
   } catch (const std::bad_alloc&) {
     return fail("out of memory while running '" + name + "'; close other programs or use a smaller data set");

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "BatchCommand.h"
 #include "CliFail.h"
 #include "DataCommands.h"
 #include "EditCommand.h"
@@ -24,6 +25,10 @@ constexpr const char* kUsage =
     "  replay REC --out F.seg.nrrd [--anatomy PATH] [--until S]\n"
     "                                      apply a recording's removals to its anatomy\n"
     "  metrics REC [--json | --csv]        skill metrics of a recording\n"
+    "  study DIR --out FILE.csv [--participants P.csv]\n"
+    "                                      one row per recorded session under DIR, every metric a column\n"
+    "  batch JOBS.json [--executor local|slurm] [--workers N] [--partition P] [--resume]\n"
+    "                                      run a list of fivrs-cli jobs locally or on Slurm\n"
     "  edit IN --op OP [--op OP ...] --out OUT.seg.nrrd [--segment NAME] [--segmentation S]  segment editor effects\n"
     "  pacs echo|find|get|store --server AET@HOST:PORT ...\n"
     "                                      query and retrieve from a PACS (fivrs-cli pacs --help)\n"
@@ -50,6 +55,7 @@ int main(int argc, char** argv) {
     if (fivrs::cli::isHeavyCommand(command)) return fivrs::cli::runHeavyCommand(command, args);
     if (command == "edit") return runEdit(args);
     if (command == "pacs") return runPacs(args);
+    if (command == "batch") return runBatch(args);
     return fail("unknown command '" + command + "'; see fivrs-cli --help");
   } catch (const std::bad_alloc&) {
     return fail("out of memory while running '" + command + "'; close other programs or use a smaller data set");

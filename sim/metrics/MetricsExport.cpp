@@ -151,6 +151,10 @@ std::string SessionMetrics::toJson(int indent) const { return metricsJson(*this)
 
 std::string SessionMetrics::summaryCsv() const { return summaryTable({{"value", this}}); }
 
+std::vector<std::pair<std::string, std::string>> SessionMetrics::summaryRows() const {
+  return ::fivrs::sim::summaryRows(*this);
+}
+
 std::string SessionMetrics::strokesCsv() const {
   std::string out = std::string(kStrokeHeader) + "\n";
   for (std::size_t i = 0; i < strokes.size(); ++i) out += strokeRow(i, strokes[i]) + "\n";

@@ -118,6 +118,10 @@ struct SessionMetrics {
   // row per stroke with a header (strokesCsv). NaN is written as an empty field.
   std::string toCsv() const;
   std::string summaryCsv() const;
+  // The rows of summaryCsv() as (metric, value): every number of toJson() flattened, arrays as
+  // their counts, removal per segment (zeros included) and burr fractions a row each, NaN as "".
+  // The study table (fivrs-cli study) makes one column of each.
+  std::vector<std::pair<std::string, std::string>> summaryRows() const;
   std::string strokesCsv() const;
 };
 
