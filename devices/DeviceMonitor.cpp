@@ -4,8 +4,11 @@
 
 #include <QDir>
 #include <QFileInfo>
+#include <functional>
 
+#include "ForceDimensionDevice.h"
 #include "HidFootPedal.h"
+#include "OpenHapticsDevice.h"
 #include "SpaceMouse.h"
 #include "UsbHotplug.h"
 
@@ -29,7 +32,7 @@ QString nodePath(const InputDevice* d) {
 
 DeviceMonitor::DeviceMonitor(const DeviceMonitorOptions& options, QObject* parent)
     : QObject(parent), options_(options) {
-  connect(&scanTimer_, &QTimer::timeout, this, &DeviceMonitor::rescan);
+  connect(&scanTimer_, &QTimer::timeout, this, &DeviceMonitor::periodicScan);
   settleTimer_.setSingleShot(true);
   connect(&settleTimer_, &QTimer::timeout, this, &DeviceMonitor::rescan);
 }
@@ -80,10 +83,62 @@ void DeviceMonitor::scheduleRescan() {
   });
 }
 
-void DeviceMonitor::rescan() {
+void DeviceMonitor::rescan() { scan(true); }
+
+void DeviceMonitor::periodicScan() {
+  scan(!hapticClock_.isValid() || hapticClock_.elapsed() >= options_.hapticScanMs);
+}
+
+void DeviceMonitor::scan(bool haptics) {
   markMissing();
   if (options_.hid) scanHid();
   if (options_.joysticks) scanJoysticks();
+  if (options_.haptics && haptics) scanHaptics();
+}
+
+void DeviceMonitor::scanHaptics() {
+  hapticClock_.start();
+  struct Backend {
+    QString id;
+    QString sdk;
+    QString path;
+    std::function<std::unique_ptr<HapticServoDevice>(const QString&, QString*)> open;
+  };
+  const Backend backends[] = {
+      {QStringLiteral("haptic:openhaptics:default"), QStringLiteral("OpenHaptics"),
+       options_.openHapticsLibrary.isEmpty()
+           ? VendorLibrary::pathFromEnvironment(OpenHapticsApi::kEnvironmentVariable, OpenHapticsApi::kDefaultLibrary)
+           : options_.openHapticsLibrary,
+       [this](const QString& path, QString* error) -> std::unique_ptr<HapticServoDevice> {
+         return OpenHapticsDevice::open(path, error, this);
+       }},
+      {QStringLiteral("haptic:forcedimension:default"), QStringLiteral("Force Dimension"),
+       options_.forceDimensionLibrary.isEmpty()
+           ? VendorLibrary::pathFromEnvironment(ForceDimensionApi::kEnvironmentVariable, ForceDimensionApi::kDefaultLibrary)
+           : options_.forceDimensionLibrary,
+       [this](const QString& path, QString* error) -> std::unique_ptr<HapticServoDevice> {
+         return ForceDimensionDevice::open(path, error, this);
+       }},
+  };
+  QStringList status;
+  for (const Backend& b : backends) {
+    if (InputDevice* existing = byId(b.id)) {
+      if (!existing->isConnected()) existing->reconnect(b.path);
+      status << QStringLiteral("%1: %2").arg(b.sdk, existing->isConnected() ? existing->displayName() : existing->statusMessage());
+      continue;
+    }
+    QString why;
+    if (std::unique_ptr<HapticServoDevice> device = b.open(b.path, &why)) {
+      status << QStringLiteral("%1: %2").arg(b.sdk, device->displayName());
+      adopt(device.release());
+    } else {
+      status << QStringLiteral("%1: %2").arg(b.sdk, why);
+    }
+  }
+  if (status != hapticStatus_) {
+    hapticStatus_ = status;
+    emit hapticStatusChanged(hapticStatus_);
+  }
 }
 
 InputDevice* DeviceMonitor::byId(const QString& id) const {

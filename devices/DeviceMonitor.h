@@ -4,6 +4,10 @@
 // for joystick-API pedals). A known device that arrives is created (or reopened, if it was seen
 // before); one whose node disappears is marked Disconnected, though its own failed read usually
 // says so first. With no USB at all (containers, CI) it starts, finds nothing and stops cleanly.
+// Haptic devices come through their vendors' libraries (OpenHaptics, Force Dimension DHD): a back-end
+// whose library loads and whose device opens is created; one that fails again (an error, a lost
+// cable) is reopened on a later scan.
+#include <QElapsedTimer>
 #include <QList>
 #include <QObject>
 #include <QPointer>
@@ -30,6 +34,14 @@ struct DeviceMonitorOptions {
   JoystickMapping joystickMapping;
   int pollIntervalMs = 1000;    // without hotplug
   int safetyScanMs = 5000;      // with hotplug (non-USB joysticks, missed events)
+  // Haptic devices through their vendors' libraries, loaded at run time (no SDK at build time).
+  // Empty paths: FIVRS_HD_LIBRARY / FIVRS_DHD_LIBRARY, else libHD.so / libdhd.so.
+  bool haptics = true;
+  QString openHapticsLibrary;
+  QString forceDimensionLibrary;
+  // Opening a vendor device can take a while: the periodic scans try at most this often (start(),
+  // a USB change and rescan() always try).
+  int hapticScanMs = 5000;
 };
 
 class DeviceMonitor : public QObject {
@@ -47,6 +59,9 @@ class DeviceMonitor : public QObject {
 
   // Every device found so far (owned by the monitor), connected or not.
   QList<InputDevice*> devices() const;
+  // One line per haptic back-end: its device's name, or why there is none ("The OpenHaptics
+  // library 'libHD.so' could not be loaded ... set FIVRS_HD_LIBRARY ...").
+  QStringList hapticStatus() const { return hapticStatus_; }
 
  public slots:
   // Enumerates now.
@@ -55,9 +70,13 @@ class DeviceMonitor : public QObject {
  signals:
   void deviceAdded(fivrs::devices::InputDevice* device);
   void backendChanged(const QString& description);
+  void hapticStatusChanged(const QStringList& lines);
 
  private:
   void scheduleRescan();
+  void periodicScan();
+  void scan(bool haptics);
+  void scanHaptics();
   void scanHid();
   void scanJoysticks();
   void markMissing();
@@ -71,6 +90,8 @@ class DeviceMonitor : public QObject {
   QList<QPointer<InputDevice>> devices_;
   QSet<QString> ignoredJoysticks_;  // paths whose name did not pass the filter
   QString backend_;
+  QStringList hapticStatus_;
+  QElapsedTimer hapticClock_;
   bool running_ = false;
 };
 

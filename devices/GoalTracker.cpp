@@ -13,13 +13,6 @@ bool finite(const Quat& q) { return std::isfinite(q[0]) && std::isfinite(q[1]) &
 
 }  // namespace
 
-Pose mapToAnatomy(const Pose& devicePose, const HapticWorkspace& ws) {
-  Pose out;
-  out.position = add(sim::rotate(ws.rotation, scale(devicePose.position, ws.scale)), ws.offsetMm);
-  out.rotation = quatNormalized(quatMultiply(ws.rotation, devicePose.rotation));
-  return out;
-}
-
 void GoalTracker::setGoal(const Pose& goal) {
   if (!finite(goal.position) || !finite(goal.rotation)) return;
   goal_ = goal;

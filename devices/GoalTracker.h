@@ -5,17 +5,9 @@
 #include <optional>
 
 #include "DeviceTypes.h"
+#include "HapticWorkspace.h"
 
 namespace fivrs::devices {
-
-// Device workspace -> anatomy: p' = R (scale p) + offset, q' = R q.
-struct HapticWorkspace {
-  double scale = 1.0;
-  Vec3 offsetMm{0, 0, 0};
-  Quat rotation{0, 0, 0, 1};
-};
-
-Pose mapToAnatomy(const Pose& devicePose, const HapticWorkspace& workspace);
 
 class GoalTracker {
  public:

@@ -15,6 +15,14 @@ Vec3 HapticDevice::clampForce(const Vec3& f, double maxN) {
   return n > maxN ? scale(f, maxN / n) : f;
 }
 
-void HapticDevice::setForce(const Vec3& forceN) { applyForce(clampForce(forceN, maxForceN())); }
+void HapticDevice::setWorkspaceRotation(const Quat& deviceToPatient) {
+  rotation_.write(quatNormalized(deviceToPatient));
+}
+
+void HapticDevice::setForce(const Vec3& forceN) {
+  // The inverse rotation of a unit quaternion is its conjugate.
+  const Vec3 inDeviceFrame = sim::rotate(quatConjugate(rotation_.read()), forceN);
+  applyForce(clampForce(inDeviceFrame, maxForceN()));
+}
 
 }  // namespace fivrs::devices

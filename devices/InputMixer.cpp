@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "HapticDevice.h"
 #include "PoseMath.h"
 
 namespace fivrs::devices {
@@ -38,6 +39,7 @@ void InputMixer::addDevice(InputDevice* device) {
   e.name = device->displayName();
   e.connected = false;
   entries_.append(e);
+  if (auto* haptic = qobject_cast<HapticDevice*>(device)) haptic->setWorkspaceRotation(tracker_.workspace().rotation);
   connect(device, &InputDevice::connectionChanged, this, [this, device] {
     if (Entry* entry = find(device)) onConnectionChanged(*entry);
   });
@@ -74,6 +76,13 @@ InputMixer::Entry* InputMixer::find(const QObject* device) {
   for (Entry& e : entries_)
     if (e.key == device) return &e;
   return nullptr;
+}
+
+void InputMixer::setHapticWorkspace(const HapticWorkspace& workspace, WorkspaceAnchor anchor) {
+  tracker_.setWorkspace(workspace);
+  if (anchor == WorkspaceAnchor::KeepGoal) tracker_.detachAbsolute();
+  for (const Entry& e : entries_)
+    if (auto* haptic = qobject_cast<HapticDevice*>(e.device.data())) haptic->setWorkspaceRotation(tracker_.workspace().rotation);
 }
 
 void InputMixer::setDefaultSpeed(double speed) {
@@ -134,9 +143,14 @@ void InputMixer::onDeviceGone(Entry& entry, const QString& why) {
   toggle_ = false;
   pedalArmed_ = false;
   lost_.insert(entry.serial);
-  lostMessage_ = tr("%1 '%2' disconnected%3: drill stopped.")
-                     .arg(QString::fromUtf8(deviceKindName(entry.kind)), entry.name,
-                          why.isEmpty() ? QString() : QStringLiteral(" (%1)").arg(why));
+  // A device error (a haptic device's lost communication, warm motors) says what to do itself.
+  const bool failed = entry.device && entry.device->connectionState() == ConnectionState::Error;
+  if (failed && !why.isEmpty())
+    lostMessage_ = tr("%1 '%2' stopped the drill: %3").arg(QString::fromUtf8(deviceKindName(entry.kind)), entry.name, why);
+  else
+    lostMessage_ = tr("%1 '%2' disconnected%3: drill stopped.")
+                       .arg(QString::fromUtf8(deviceKindName(entry.kind)), entry.name,
+                            why.isEmpty() ? QString() : QStringLiteral(" (%1)").arg(why));
   publish();
   emit commandDeviceLost(lostMessage_);
 }

@@ -47,7 +47,13 @@ class InputMixer : public QObject {
   void setGoal(const Pose& goal) { tracker_.setGoal(goal); publish(); }
   void setGoalBounds(const Vec3& lo, const Vec3& hi) { tracker_.setBounds(lo, hi); publish(); }
   void setMotionFrame(const Quat& cameraToLps) { tracker_.setMotionFrame(cameraToLps); }
-  void setHapticWorkspace(const HapticWorkspace& workspace) { tracker_.setWorkspace(workspace); }
+  // The haptic device's workspace mapping; its rotation also turns the force back into the device
+  // frame. Absolute: the mapping places the stylus exactly (its offset counts). KeepGoal: the
+  // offset is re-computed on the next tick so the drill continues from its current goal, as after
+  // a clutch (a device that attaches mid-session never makes the drill jump).
+  enum class WorkspaceAnchor { Absolute, KeepGoal };
+  void setHapticWorkspace(const HapticWorkspace& workspace, WorkspaceAnchor anchor = WorkspaceAnchor::Absolute);
+  const HapticWorkspace& hapticWorkspace() const { return tracker_.workspace(); }
   void setBurr(const sim::Burr& burr) { burr_ = burr; }  // sync with the simulation, no signal
   const sim::Burr& burr() const { return burr_; }
   // The sizes the burr keys and buttons cycle through (a session's burr set; default all four).
