@@ -59,7 +59,7 @@ int SegmentEditor::addSegmentTo(EditStep& step, const std::string& name, std::op
   }
   seg.name = name.empty() ? seg.id : name;
   seg.color = color ? *color : kPalette[s.segments().size() % kPalette.size()];
-  seg.critical = isCriticalByDefault(seg.name);
+  applyTissueDefaults(seg);
   // A label is free on a layer when no segment names it and no voxel carries it (an orphan label
   // in the data would otherwise become part of the new segment).
   seg.labelValue = 0;

@@ -316,8 +316,8 @@ std::shared_ptr<Dataset> makeDemoTemporalBone(const DemoOptions& options) {
     s.labelValue = d.label;
     s.layer = 0;
     s.color = {d.r / 255.0, d.g / 255.0, d.b / 255.0};
-    s.critical = isCriticalByDefault(s.name);
-    s.hardness = d.hardness;
+    applyTissueDefaults(s);
+    s.hardness = d.hardness;  // the demo's own values, tuned for its synthetic anatomy
     segmentation->segments().push_back(s);
   }
 

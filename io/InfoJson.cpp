@@ -43,7 +43,9 @@ json volumeJson(const Dataset& d) {
                           {"layer", segs[s].layer},
                           {"color", {segs[s].color.r, segs[s].color.g, segs[s].color.b}},
                           {"voxels", counts[s]},
-                          {"critical", segs[s].critical}});
+                          {"critical", segs[s].critical},
+                          {"material", tissueMaterialKey(segs[s].material)},
+                          {"hardness", segs[s].hardness}});
     }
   }
   v["segments"] = segments;
@@ -80,7 +82,7 @@ std::string infoText(const LoadResult& r) {
       const auto& segs = d->segmentation->segments();
       for (std::size_t i = 0; i < segs.size(); ++i)
         s << "    " << segs[i].labelValue << "  " << segs[i].name << "  " << counts[i] << " voxels"
-          << (segs[i].critical ? "  (critical)" : "") << "\n";
+          << "  " << tissueMaterialKey(segs[i].material) << (segs[i].critical ? "  (critical)" : "") << "\n";
     }
   }
   for (const auto& x : r.rejected) s << "  rejected " << x.id << " (" << x.files << " files): " << x.reason << "\n";

@@ -162,4 +162,12 @@ void Document::setSegmentCritical(int segment, bool critical) {
   editSegment(segment, [&](Segment& s) { return std::exchange(s.critical, critical) != critical; });
 }
 
+void Document::setSegmentMaterial(int segment, TissueMaterial material) {
+  editSegment(segment, [&](Segment& s) {
+    if (s.material == material) return false;
+    setTissueMaterial(s, material);
+    return true;
+  });
+}
+
 }  // namespace fivrs

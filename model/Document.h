@@ -53,6 +53,8 @@ class Document : public QObject {
   void setSegmentVisible3D(int segment, bool visible);
   void setSegmentOpacity(int segment, double opacity);
   void setSegmentCritical(int segment, bool critical);
+  // Sets the tissue and, with it, the material's hardness and critical flag (core/Segment.h).
+  void setSegmentMaterial(int segment, TissueMaterial material);
   // Whoever changed voxels of the active data set (drilling, replay) says where.
   void notifyVoxelsChanged(const VoxelBox& box) { if (!box.empty()) emit voxelsChanged(box); }
   int segmentCount() const;

@@ -45,6 +45,10 @@ QVariant SegmentTableModel::data(const QModelIndex& index, int role) const {
   if (role == Qt::EditRole && c == Color) return toQColor(s->color);
   if (role == Qt::ToolTipRole) {
     if (c == Critical) return tr("Warn when the burr comes near this structure");
+    if (c == Material)
+      return tr("What the drill meets: hardness %1 (cortical bone = 1). Double-click to change; the hardness and "
+                "critical flag follow the material")
+          .arg(s->hardness, 0, 'g', 3);
     if (c == Color) return tr("Double-click to change the colour");
   }
   if (role == Qt::TextAlignmentRole && (c == Label || c == Layer || c == Voxels || c == Opacity))
@@ -60,6 +64,9 @@ QVariant SegmentTableModel::data(const QModelIndex& index, int role) const {
       return row < counts.size() ? QVariant(qulonglong(counts[row])) : QVariant();
     }
     case Opacity: return role == Qt::EditRole ? QVariant(s->opacity) : QVariant(QString::number(s->opacity, 'f', 2));
+    case Material:
+      return role == Qt::EditRole ? QString::fromLatin1(tissueMaterialKey(s->material))
+                                  : tr(tissueMaterialLabel(s->material));
     default: return {};
   }
 }
@@ -89,6 +96,12 @@ bool SegmentTableModel::setData(const QModelIndex& index, const QVariant& value,
     document_->setSegmentOpacity(row, o);
     return true;
   }
+  if (c == Material) {
+    const auto material = tissueMaterialFromKey(value.toString().toStdString());
+    if (!material) return false;
+    document_->setSegmentMaterial(row, *material);
+    return true;
+  }
   if (c == Color) {
     const QColor q = value.value<QColor>();
     if (!q.isValid()) return false;
@@ -98,10 +111,16 @@ bool SegmentTableModel::setData(const QModelIndex& index, const QVariant& value,
   return false;
 }
 
+QStringList SegmentTableModel::materialKeys() {
+  QStringList keys;
+  for (TissueMaterial m : kAllTissueMaterials) keys << QString::fromLatin1(tissueMaterialKey(m));
+  return keys;
+}
+
 QVariant SegmentTableModel::headerData(int section, Qt::Orientation orientation, int role) const {
   if (orientation != Qt::Horizontal || role != Qt::DisplayRole) return {};
   static const char* kTitles[ColumnCount] = {"", "Name", "Label", "Layer", "Voxels",
-                                             "2D", "3D", "Opacity", "Critical"};
+                                             "2D", "3D", "Opacity", "Critical", "Material"};
   return section >= 0 && section < ColumnCount ? tr(kTitles[section]) : QVariant();
 }
 
@@ -109,7 +128,7 @@ Qt::ItemFlags SegmentTableModel::flags(const QModelIndex& index) const {
   Qt::ItemFlags f = QAbstractTableModel::flags(index);
   if (!index.isValid()) return f;
   if (isCheckColumn(index.column())) f |= Qt::ItemIsUserCheckable;
-  if (index.column() == Name || index.column() == Opacity || index.column() == Color)
+  if (index.column() == Name || index.column() == Opacity || index.column() == Color || index.column() == Material)
     f |= Qt::ItemIsEditable;
   return f;
 }

@@ -2,6 +2,7 @@
 // The Segments panel's table as a Qt item model over the Document: one row per segment of the
 // active data set. Edits go through the Document, so every view hears about them at once.
 #include <QAbstractTableModel>
+#include <QStringList>
 
 namespace fivrs {
 
@@ -10,7 +11,11 @@ class Document;
 class SegmentTableModel : public QAbstractTableModel {
   Q_OBJECT
  public:
-  enum Column { Color, Name, Label, Layer, Voxels, Visible2D, Visible3D, Opacity, Critical, ColumnCount };
+  enum Column { Color, Name, Label, Layer, Voxels, Visible2D, Visible3D, Opacity, Critical, Material, ColumnCount };
+  // Material column: DisplayRole is what a user reads ("Otic capsule"), EditRole and setData take
+  // the file word ("otic_capsule", core/Segment.h). Setting it sets hardness and critical too.
+  // The words in menu order, for an editor's choices:
+  static QStringList materialKeys();
 
   explicit SegmentTableModel(Document* document, QObject* parent = nullptr);
 

@@ -140,7 +140,8 @@ std::shared_ptr<Dataset> drillableFromCt(const Dataset& ct, const CtMaterialTabl
     if (c == 0) s.name = m.name + " (CT up to " + (upper.empty() ? "any" : upper) + " HU)";
     s.labelValue = static_cast<int>(c + 1);
     s.color = kColors[std::min<std::size_t>(c, std::size(kColors) - 1)];
-    s.hardness = m.hardness;
+    s.material = defaultTissueMaterial(m.name);
+    s.hardness = m.hardness;  // the table's classes carry their own hardness
     s.critical = false;
     seg->segments().push_back(s);
   }

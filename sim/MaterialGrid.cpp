@@ -1,29 +1,10 @@
 #include "MaterialGrid.h"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <stdexcept>
 
 namespace fivrs::sim {
-
-namespace {
-bool containsAny(const std::string& lower, std::initializer_list<const char*> keys) {
-  for (const char* k : keys)
-    if (lower.find(k) != std::string::npos) return true;
-  return false;
-}
-}  // namespace
-
-double defaultHardness(const std::string& segmentName) {
-  std::string n = segmentName;
-  std::transform(n.begin(), n.end(), n.begin(), [](unsigned char c) { return std::tolower(c); });
-  if (containsAny(n, {"cochlea", "labyrinth", "semicircular", "vestibul", "otic"})) return 1.4;
-  if (containsAny(n, {"nerve", "chorda", "artery", "carotid", "sinus", "dura", "vein", "vessel",
-                      "brain", "muscle", "skin", "soft", "tissue", "membrane", "ica", "iac"}))
-    return 0.35;
-  return 1.0;
-}
 
 MaterialGrid::MaterialGrid(const Dataset& dataset) : geometry_(dataset.geometry()) {
   if (!dataset.segmentation || dataset.segmentation->segments().empty())
@@ -42,8 +23,11 @@ MaterialGrid::MaterialGrid(const Dataset& dataset) : geometry_(dataset.geometry(
     m.labelValue = s.labelValue;
     m.layer = s.layer;
     m.critical = s.critical;
-    // A reader leaves hardness at 1 (it knows nothing better); the name then picks the class.
-    m.hardness = s.hardness != 1.0 ? s.hardness : defaultHardness(s.name);
+    m.material = s.material;
+    // Readers set it from the segment's material (core/Segment.h), files and the user may change
+    // it; a hardness that is not positive would make removal free, so it falls back to the
+    // material's.
+    m.hardness = s.hardness > 0.0 && std::isfinite(s.hardness) ? s.hardness : defaultHardness(s.material);
     segments_.push_back(m);
   }
 

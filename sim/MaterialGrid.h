@@ -17,13 +17,10 @@ struct SegmentMaterial {
   std::string name;
   int labelValue = 0;
   int layer = 0;
-  double hardness = 1.0;  // removal cost relative to cortical bone
+  TissueMaterial material = TissueMaterial::Bone;
+  double hardness = 1.0;  // removal cost relative to cortical bone: the segment's own
   bool critical = false;
 };
-
-// Hardness classes used when a segment carries no hardness of its own: otic capsule bone is the
-// densest, soft tissue (nerves, vessels, dura, sinus) cuts easily, everything else is bone.
-double defaultHardness(const std::string& segmentName);
 
 class MaterialGrid {
  public:

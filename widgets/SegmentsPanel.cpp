@@ -2,6 +2,8 @@
 
 #include <QCheckBox>
 #include <QColorDialog>
+#include <QComboBox>
+#include <QCoreApplication>
 #include <QDoubleSpinBox>
 #include <QHBoxLayout>
 #include <QHeaderView>
@@ -31,6 +33,32 @@ class OpacityDelegate : public QStyledItemDelegate {
     return spin;
   }
 };
+
+// The material is picked from the six tissues; the model takes the file word (EditRole).
+class MaterialDelegate : public QStyledItemDelegate {
+ public:
+  using QStyledItemDelegate::QStyledItemDelegate;
+  QWidget* createEditor(QWidget* parent, const QStyleOptionViewItem&, const QModelIndex&) const override {
+    auto* combo = new QComboBox(parent);
+    combo->setObjectName("material-editor");
+    for (const QString& key : SegmentTableModel::materialKeys()) combo->addItem(labelOf(key), key);
+    return combo;
+  }
+  void setEditorData(QWidget* editor, const QModelIndex& index) const override {
+    auto* combo = static_cast<QComboBox*>(editor);
+    combo->setCurrentIndex(combo->findData(index.data(Qt::EditRole).toString()));
+  }
+  void setModelData(QWidget* editor, QAbstractItemModel* model, const QModelIndex& index) const override {
+    model->setData(index, static_cast<QComboBox*>(editor)->currentData().toString(), Qt::EditRole);
+  }
+
+ private:
+  // What the model shows for that word (its DisplayRole text), so list and cell read the same.
+  static QString labelOf(const QString& key) {
+    const auto m = tissueMaterialFromKey(key.toStdString());
+    return m ? QCoreApplication::translate("fivrs::SegmentTableModel", tissueMaterialLabel(*m)) : key;
+  }
+};
 }  // namespace
 
 SegmentsPanel::SegmentsPanel(Document* document, QWidget* parent)
@@ -51,6 +79,7 @@ SegmentsPanel::SegmentsPanel(Document* document, QWidget* parent)
   table_->horizontalHeader()->setSectionResizeMode(SegmentTableModel::Name, QHeaderView::Interactive);
   table_->horizontalHeader()->resizeSection(SegmentTableModel::Name, table_->fontMetrics().horizontalAdvance("Semicircular_Ca"));
   table_->setItemDelegateForColumn(SegmentTableModel::Opacity, new OpacityDelegate(table_));
+  table_->setItemDelegateForColumn(SegmentTableModel::Material, new MaterialDelegate(table_));
   connect(table_, &QTableView::doubleClicked, this, [this](const QModelIndex& index) {
     if (index.column() == SegmentTableModel::Color) editColor(index.row());
   });

@@ -1,7 +1,7 @@
 #pragma once
 // The Segments dock: the segment table (colour, name, label, layer, voxels, 2D/3D visibility,
-// opacity, critical) and the slice-overlay settings. A thin view: everything lives in the
-// Document and its SegmentTableModel.
+// opacity, critical, material picked from a list) and the slice-overlay settings. A thin view:
+// everything lives in the Document and its SegmentTableModel.
 #include <QWidget>
 
 class QTableView;

@@ -12,6 +12,7 @@
 
 #include "ColorTable.h"
 #include "PngRgba.h"
+#include "StackColors.h"
 #include "io/common/MemoryGuard.h"
 
 namespace fs = std::filesystem;
@@ -54,28 +55,20 @@ fs::path slicePath(const AdfVolume& a, int index) {
   return fs::path(a.imageDir) / (a.prefix + std::to_string(index) + "." + a.format);
 }
 
-std::optional<ColorTable> findColorTable(const fs::path& yamlDir, std::vector<Warning>* warnings) {
+std::optional<ColorTable> findColorTable(const fs::path& yamlDir, std::vector<Warning>* warnings, std::string* name) {
   for (const fs::path& dir : {yamlDir, yamlDir.parent_path()}) {
     const fs::path p = dir / "labels.json";
     std::error_code ec;
     if (!fs::exists(p, ec)) continue;
     std::string error;
     auto table = ColorTable::read(p.string(), &error);
-    if (table) return table;
+    if (table) {
+      *name = p.string();
+      return table;
+    }
     warnings->push_back({"color-table", "colour table ignored: " + error});
   }
   return std::nullopt;
-}
-
-Color toColor(const Rgba& c) { return {c[0] / 255.0, c[1] / 255.0, c[2] / 255.0}; }
-
-// A table entry's label: its stored value, else its rank among the opaque entries (FIVRS tables
-// list "Empty/air" first, so Bone becomes 1).
-int tableLabel(const ColorTable& t, std::size_t entry) {
-  if (t.entries()[entry].labelValue > 0) return t.entries()[entry].labelValue;
-  int rank = 0;
-  for (std::size_t i = 0; i <= entry; ++i) rank += t.entries()[i].rgba[3] > 0 ? 1 : 0;
-  return rank;
 }
 
 }  // namespace
@@ -135,45 +128,13 @@ LoadResult readAdf(const std::string& yamlPath) {
   d->image = std::make_shared<Volume>(g, ScalarType::UInt8);
   d->warnings.push_back({"no-geometry", "ADF volumes have no patient position or orientation: axes taken as L, P, S "
                                         "with the origin at the first voxel"});
-  const auto table = findColorTable(fs::path(yamlPath).parent_path(), &d->warnings);
+  std::string tableName = "the built-in FIVRS anatomy colour table";
+  const auto table = findColorTable(fs::path(yamlPath).parent_path(), &d->warnings, &tableName);
 
-  std::map<Rgba, int> labelOf;       // colour -> label value
-  std::map<int, std::size_t> segmentOf;  // label value -> index in segments
-  std::vector<Segment> segments;
-  std::size_t merged = 0;
-  int nextFreeLabel = 1;
-  if (table)
-    for (std::size_t e = 0; e < table->entries().size(); ++e) nextFreeLabel = std::max(nextFreeLabel, tableLabel(*table, e) + 1);
-  auto labelFor = [&](const Rgba& c) -> int {
-    if (auto it = labelOf.find(c); it != labelOf.end()) return it->second;
-    int entry = table ? table->find(c) : -1;
-    if (entry < 0 && table && c[3] >= 250) {
-      entry = table->nearest(c, 48.0);
-      if (entry >= 0) ++merged;
-    }
-    Segment s;
-    if (entry >= 0) {
-      const ColorTableEntry& e = table->entries()[static_cast<std::size_t>(entry)];
-      s.name = e.name;
-      s.color = toColor(e.rgba);
-      s.labelValue = tableLabel(*table, static_cast<std::size_t>(entry));
-    } else {
-      char hex[16];
-      std::snprintf(hex, sizeof hex, "%02x%02x%02x", c[0], c[1], c[2]);
-      s.name = std::string("Segment_") + hex;
-      s.color = toColor(c);
-      s.labelValue = nextFreeLabel++;
-    }
-    if (s.labelValue < 1 || s.labelValue > 255) throw std::runtime_error("more than 255 distinct colours: not a label stack");
-    if (!segmentOf.count(s.labelValue)) {  // a near-duplicate shares its named colour's segment
-      s.id = "Segment_" + std::to_string(s.labelValue);
-      s.critical = isCriticalByDefault(s.name);
-      segmentOf[s.labelValue] = segments.size();
-      segments.push_back(s);
-    }
-    return labelOf[c] = s.labelValue;
-  };
-
+  // Pass 1: each voxel gets its colour's index + 1 in `colors` (0 = transparent); pass 2 turns
+  // those into label values once every colour of the stack is known (StackColors.h).
+  std::map<Rgba, uint8_t> indexOf;
+  std::vector<StackColor> colors;
   uint8_t* out = d->image->data<uint8_t>();
   try {
     RgbaImage img;
@@ -189,7 +150,18 @@ LoadResult readAdf(const std::string& yamlPath) {
         uint8_t* dst = out + g.linearIndex(0, j, k);
         for (int i = 0; i < width; ++i) {
           const Rgba c{row[4 * i], row[4 * i + 1], row[4 * i + 2], row[4 * i + 3]};
-          dst[i] = c[3] == 0 ? 0 : static_cast<uint8_t>(labelFor(c));
+          if (c[3] == 0) {
+            dst[i] = 0;
+            continue;
+          }
+          auto it = indexOf.find(c);
+          if (it == indexOf.end()) {
+            if (colors.size() == 255) throw std::runtime_error(file + ": more than 255 distinct colours: not a label stack");
+            it = indexOf.emplace(c, static_cast<uint8_t>(colors.size() + 1)).first;
+            colors.push_back({c, 0});
+          }
+          ++colors[it->second - 1u].voxels;
+          dst[i] = it->second;
         }
       }
     }
@@ -197,9 +169,18 @@ LoadResult readAdf(const std::string& yamlPath) {
     r.error = std::string(e.what()) + "; the stack is damaged or not a FIVRS label stack";
     return r;
   }
-  if (merged > 0)
-    d->warnings.push_back({"merged-colors", std::to_string(merged) + " near-duplicate colour(s) joined the closest named segment"});
-  std::sort(segments.begin(), segments.end(), [](const Segment& x, const Segment& y) { return x.labelValue < y.labelValue; });
+  ResolvedStackColors resolved;
+  try {
+    resolved = resolveStackColors(colors, table ? &*table : nullptr, tableName);
+  } catch (const std::exception& e) {
+    r.error = yamlPath + ": " + e.what();
+    return r;
+  }
+  uint8_t labelOfIndex[256] = {0};
+  for (std::size_t i = 0; i < colors.size(); ++i) labelOfIndex[i + 1] = resolved.labelOf[i];
+  for (std::size_t v = 0; v < g.voxelCount(); ++v) out[v] = labelOfIndex[out[v]];
+  d->warnings.insert(d->warnings.end(), resolved.warnings.begin(), resolved.warnings.end());
+  const std::vector<Segment>& segments = resolved.segments;
   // The image IS the label layer (one buffer, no copy).
   d->segmentation = std::make_shared<Segmentation>(g, 0);
   d->segmentation->addLayer(d->image);
@@ -230,7 +211,8 @@ bool writeAdf(const Dataset& dataset, const std::string& yamlPath, std::string* 
     while (used.count(c)) c[2] = uint8_t((c[2] + 1) % 256);
     used.insert(c);
     colourOf[{s.layer, s.labelValue}] = c;
-    table.entries().push_back({s.name, c, s.labelValue});
+    ColorTableEntry entry{s.name, c, s.labelValue, s.material, s.hardness, s.critical};
+    table.entries().push_back(entry);
   }
   RgbaImage slice;
   slice.width = g.dims[0];

@@ -4,14 +4,16 @@
 //
 // Reading: slices are `<path>/<prefix><index>.<format>` with an UNPADDED index from 0. `count` is
 // an upper bound, as the simulator treats it (ear3_171 says 512 and ships 169 slices): slices
-// are read from 0 until the first missing index. Each distinct opaque colour is a segment; names
-// and label values come from a colour table (labels.json) in the YAML's folder or its parent
-// when there is one. Near-duplicate colours (alpha 254 artefacts of the FIVRS conversion) join
-// the closest named colour. ADF has no patient frame: the axes are taken as L, P, S with the
-// origin at the first voxel, and the volume carries a `no-geometry` warning saying so.
+// are read from 0 until the first missing index. Names, label values and materials come from a
+// colour table (labels.json) in the YAML's folder or its parent, else from the built-in FIVRS
+// anatomy colour table (RT138 and LT143 ship without one); PNG artefact colours join the entry
+// they copy and colours no entry explains are dropped with a warning (StackColors.h). ADF has no
+// patient frame: the axes are taken as L, P, S with the origin at the first voxel, and the volume
+// carries a `no-geometry` warning saying so.
 //
-// Writing: the PNG stack, the YAML and a labels.json with names, colours and label values, so
-// the simulator can load the anatomy and this reader gets the names back.
+// Writing: the PNG stack, the YAML and a labels.json with names, colours, label values and each
+// segment's material, hardness and critical flag, so the simulator can load the anatomy and this
+// reader gets them back.
 #include <array>
 #include <string>
 

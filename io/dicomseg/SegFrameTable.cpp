@@ -83,7 +83,7 @@ bool readSegments(DcmSegmentation& doc, SegFrameTable* table, std::map<size_t, i
       auto clamp = [](double v) { return v < 0 ? 0.0 : v > 1 ? 1.0 : v; };
       seg.color = {clamp(r), clamp(g), clamp(bl)};
     }
-    seg.critical = isCriticalByDefault(seg.name);
+    applyTissueDefaults(seg);
     (*byNumber)[n] = static_cast<int>(table->segments.size());
     table->segments.push_back(seg);
     table->terms.push_back({codeOf(s->getSegmentedPropertyCategoryCode()), codeOf(s->getSegmentedPropertyTypeCode())});

@@ -25,6 +25,35 @@ const Color kPalette[] = {{0.5, 0.68, 0.5},   {0.94, 0.84, 0.57}, {0.69, 0.48, 0
 
 bool startsWith(const std::string& s, const std::string& prefix) { return s.rfind(prefix, 0) == 0; }
 
+// The workstation's own SegmentN_ fields: the tissue a segment is made of, as the drill meets it.
+// Slicer reads past fields it does not know; a file without them gets the name's defaults.
+const char* const kMaterialKey = "FivrsMaterial";
+const char* const kHardnessKey = "FivrsHardness";
+const char* const kCriticalKey = "FivrsCritical";
+
+// Explicit values of the file over the name's defaults; a value that cannot be read is reported
+// and the default kept.
+void applyMaterialFields(Segment& s, std::map<std::string, std::string>& f, std::vector<Warning>* warnings) {
+  applyTissueDefaults(s);
+  auto bad = [&](const char* key, const std::string& value, const std::string& expected) {
+    warnings->push_back({"invalid-segment", "segment '" + s.name + "': " + key + " '" + value + "' is not " + expected +
+                                                "; the default for its name is used"});
+  };
+  if (f.count(kMaterialKey)) {
+    if (const auto m = tissueMaterialFromKey(f[kMaterialKey])) setTissueMaterial(s, *m);
+    else bad(kMaterialKey, f[kMaterialKey], "bone, otic_capsule, soft_tissue, nerve, vessel or air");
+  }
+  if (f.count(kHardnessKey)) {
+    double h = 0;
+    if (parseDouble(f[kHardnessKey], &h) && h > 0 && std::isfinite(h)) s.hardness = h;
+    else bad(kHardnessKey, f[kHardnessKey], "a positive number");
+  }
+  if (f.count(kCriticalKey)) {
+    if (f[kCriticalKey] == "1" || f[kCriticalKey] == "0") s.critical = f[kCriticalKey] == "1";
+    else bad(kCriticalKey, f[kCriticalKey], "0 or 1");
+  }
+}
+
 // "Segment12_Name" -> index 12, suffix "Name"; false for anything else ("Segmentation_...").
 bool splitSegmentKey(const std::string& key, int* index, std::string* suffix) {
   if (!startsWith(key, "Segment") || key.size() < 9 || !std::isdigit(static_cast<unsigned char>(key[7]))) return false;
@@ -197,10 +226,11 @@ SegNrrdTable readSegNrrdTable(const NrrdHeaderText& text) {
     auto toInt = [](std::int64_t x) { return x < 0 || x > 1000000 ? -1 : static_cast<int>(x); };
     s.labelValue = table.legacy || !f.count("LabelValue") || !parseInt64(f["LabelValue"], &v) ? 1 : toInt(v);
     s.layer = table.legacy || !f.count("Layer") || !parseInt64(f["Layer"], &v) ? n : toInt(v);
-    s.critical = isCriticalByDefault(s.name);
+    applyMaterialFields(s, f, &table.warnings);
     for (const auto& [suffix, value] : f)
       if (suffix != "ID" && suffix != "Name" && suffix != "Color" && suffix != "DefaultColor" &&
-          suffix != "LabelValue" && suffix != "Layer" && suffix != "Extent")
+          suffix != "LabelValue" && suffix != "Layer" && suffix != "Extent" && suffix != kMaterialKey &&
+          suffix != kHardnessKey && suffix != kCriticalKey)
         table.metadata.segmentFields[s.id][suffix] = value;
     table.segments.push_back(s);
   }
@@ -235,7 +265,7 @@ void finishSegmentTable(Segmentation& segmentation, SegNrrdTable& table) {
         s.labelValue = label;
         s.layer = l;
         s.color = kPalette[kept.size() % (sizeof kPalette / sizeof kPalette[0])];
-        s.critical = isCriticalByDefault(s.name);
+        applyTissueDefaults(s);
         kept.push_back(s);
       }
     }
@@ -309,6 +339,9 @@ std::map<std::string, std::string> segNrrdFields(const Segmentation& segmentatio
       b = boxes[s.layer][s.labelValue];
     out[prefix + "Extent"] = std::to_string(b[0]) + " " + std::to_string(b[1]) + " " + std::to_string(b[2]) + " " +
                              std::to_string(b[3]) + " " + std::to_string(b[4]) + " " + std::to_string(b[5]);
+    out[prefix + kCriticalKey] = s.critical ? "1" : "0";
+    out[prefix + kHardnessKey] = formatGeneral(s.hardness, 6);
+    out[prefix + kMaterialKey] = tissueMaterialKey(s.material);
     out[prefix + "ID"] = id;
     out[prefix + "LabelValue"] = std::to_string(s.labelValue);
     out[prefix + "Layer"] = std::to_string(s.layer);

@@ -1,2 +1,3 @@
 fivrs_add_test(test_slice_imager SOURCES test_slice_imager.cpp LIBS fivrs_core)
 fivrs_add_test(test_segmentation_resampler SOURCES test_segmentation_resampler.cpp LIBS fivrs_core)
+fivrs_add_test(test_tissue_materials SOURCES test_tissue_materials.cpp LIBS fivrs_core)

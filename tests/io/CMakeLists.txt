@@ -1,5 +1,6 @@
 fivrs_add_test(test_demo_temporal_bone SOURCES test_demo_temporal_bone.cpp LIBS fivrs_io)
 fivrs_add_test(test_file_formats SOURCES test_file_formats.cpp LIBS fivrs_io)
+fivrs_add_test(test_segment_materials SOURCES test_segment_materials.cpp LIBS fivrs_io)
 add_subdirectory(nrrd)
 add_subdirectory(dicom)
 add_subdirectory(adf)

@@ -104,6 +104,35 @@ class TestDocument : public QObject {
     QVERIFY(!(model.flags(model.index(0, SegmentTableModel::Voxels)) & Qt::ItemIsEditable));
   }
 
+  // The material column: shows the material, is edited with the file word, and the hardness and
+  // critical flag follow the new material; a word that names no material is refused.
+  void segmentTableMaterialColumn() {
+    Document doc;
+    SegmentTableModel model(&doc);
+    doc.addDataset(test::makeBoxesDataset());
+    const QModelIndex nerve = model.index(1, SegmentTableModel::Material);
+    QCOMPARE(model.data(nerve, Qt::DisplayRole).toString(), QString("Nerve"));
+    QCOMPARE(model.data(nerve, Qt::EditRole).toString(), QString("nerve"));
+    QVERIFY(model.data(nerve, Qt::ToolTipRole).toString().contains("0.35"));
+    QVERIFY(model.flags(nerve) & Qt::ItemIsEditable);
+    QCOMPARE(model.headerData(SegmentTableModel::Material, Qt::Horizontal, Qt::DisplayRole).toString(), QString("Material"));
+    QCOMPARE(SegmentTableModel::materialKeys(),
+             (QStringList{"bone", "otic_capsule", "soft_tissue", "nerve", "vessel", "air"}));
+
+    QSignalSpy changed(&doc, &Document::segmentChanged);
+    QVERIFY(model.setData(nerve, "otic_capsule", Qt::EditRole));
+    QVERIFY(doc.segment(1)->material == TissueMaterial::OticCapsule);
+    QCOMPARE(doc.segment(1)->hardness, defaultHardness(TissueMaterial::OticCapsule));
+    QCOMPARE(model.data(nerve, Qt::DisplayRole).toString(), QString("Otic capsule"));
+    QVERIFY(model.setData(model.index(0, SegmentTableModel::Material), "vessel", Qt::EditRole));
+    QVERIFY(doc.segment(0)->critical);  // vessels are critical
+    QCOMPARE(model.data(model.index(0, SegmentTableModel::Critical), Qt::CheckStateRole).toInt(), int(Qt::Checked));
+    QCOMPARE(changed.count(), 2);
+    QVERIFY(!model.setData(nerve, "granite", Qt::EditRole));
+    QVERIFY(model.setData(nerve, "otic_capsule", Qt::EditRole));  // unchanged: no signal
+    QCOMPARE(changed.count(), 2);
+  }
+
   void datasetTableListsGeometry() {
     Document doc;
     DatasetTableModel model(&doc);

@@ -32,6 +32,7 @@ inline std::shared_ptr<Dataset> makeBlock(double sizeMm, double h,
   bone.id = "bone"; bone.name = "Bone"; bone.labelValue = 1;
   Segment facial;
   facial.id = "nerve"; facial.name = "Facial nerve"; facial.labelValue = 2; facial.critical = true;
+  facial.material = TissueMaterial::Nerve; facial.hardness = defaultHardness(TissueMaterial::Nerve);
   d->segmentation->segments() = {bone, facial};
   return d;
 }

@@ -35,6 +35,7 @@ inline std::shared_ptr<Dataset> makeBoxesDataset(Index3 dims = {20, 16, 12},
   Segment nerve;
   nerve.id = "Segment_2"; nerve.name = "Facial nerve"; nerve.labelValue = 2;
   nerve.color = {1, 1, 0}; nerve.critical = true;
+  nerve.material = TissueMaterial::Nerve; nerve.hardness = defaultHardness(TissueMaterial::Nerve);
   d->segmentation->segments() = {bone, nerve};
   return d;
 }

@@ -81,6 +81,76 @@ class TestAdf : public QObject {
     QVERIFY(!QFile::exists(dir.filePath("boxes_slices/plane12.png")));
   }
 
+  // labels.json carries each segment's material, hardness and critical flag; what it says wins
+  // over the defaults of the name (here "Bone" made soft and critical).
+  void materialsRoundTripThroughLabelsJson() {
+    QTemporaryDir dir;
+    auto d = test::makeBoxesDataset();
+    Segment& bone = d->segmentation->segments()[0];
+    setTissueMaterial(bone, TissueMaterial::SoftTissue);
+    bone.hardness = 0.7;
+    bone.critical = true;
+    const std::string yaml = dir.filePath("boxes.yaml").toStdString();
+    std::string error;
+    QVERIFY2(writeAdf(*d, yaml, &error), error.c_str());
+    QFile json(dir.filePath("labels.json"));
+    QVERIFY(json.open(QIODevice::ReadOnly));
+    const QByteArray text = json.readAll();
+    QVERIFY2(text.contains("\"material\": \"soft_tissue\"") && text.contains("\"material\": \"nerve\""), text.constData());
+    const LoadResult r = readAdf(yaml);
+    QVERIFY2(r.ok(), r.error.c_str());
+    const Segment* back = findSegment(*r.datasets[0], "Bone");
+    QVERIFY(back && back->material == TissueMaterial::SoftTissue && back->critical);
+    QCOMPARE(back->hardness, 0.7);
+    const Segment* nerve = findSegment(*r.datasets[0], "Facial nerve");
+    QVERIFY(nerve && nerve->material == TissueMaterial::Nerve);
+    QCOMPARE(nerve->hardness, defaultHardness(TissueMaterial::Nerve));
+
+    // A material word no reader knows: the table is ignored with a warning that says which.
+    QString broken = QString::fromUtf8(text).replace("\"soft_tissue\"", "\"granite\"");
+    writeText(dir.filePath("labels.json"), broken.toStdString());
+    const LoadResult bad = readAdf(yaml);
+    QVERIFY2(bad.ok(), bad.error.c_str());
+    bool warned = false;
+    for (const Warning& w : bad.datasets[0]->warnings)
+      warned |= w.code == "color-table" && w.message.find("granite") != std::string::npos;
+    QVERIFY(warned);
+  }
+
+  // A stack painted with FIVRS colours and no labels.json: names from the built-in table, an
+  // artefact colour (Chorda_Tympani's, its blue wrapped from 29 to 249) joins its structure, and
+  // a colour of no structure is background with a warning, not a segment.
+  void fivrsStackWithoutLabelsUsesTheBuiltInTable() {
+    QTemporaryDir dir;
+    QDir().mkpath(dir.filePath("img"));
+    QImage slice(4, 3, QImage::Format_ARGB32);
+    slice.fill(qRgba(255, 249, 219, 255));  // Bone
+    slice.setPixel(0, 0, qRgba(151, 131, 29, 255));  // Chorda_Tympani
+    slice.setPixel(1, 0, qRgba(150, 125, 249, 254));  // its artefact
+    slice.setPixel(2, 0, qRgba(10, 20, 30, 255));  // nothing FIVRS paints
+    slice.setPixel(3, 0, qRgba(0, 0, 0, 0));
+    QVERIFY(slice.save(dir.filePath("img/s0.png")));
+    writeText(dir.filePath("v.yaml"), adfYaml("./img/", 512));
+    const LoadResult r = readAdf(dir.filePath("v.yaml").toStdString());
+    QVERIFY2(r.ok(), r.error.c_str());
+    const Dataset& d = *r.datasets[0];
+    QCOMPARE(d.segmentation->segments().size(), std::size_t(2));
+    const Segment* chorda = findSegment(d, "Chorda_Tympani");
+    QVERIFY(chorda && chorda->material == TissueMaterial::Nerve && chorda->critical);
+    QCOMPARE(findSegment(d, "Bone")->labelValue, 1);
+    const uint8_t* labels = d.segmentation->layer(0).data<uint8_t>();
+    QCOMPARE(int(labels[0]), chorda->labelValue);
+    QCOMPARE(int(labels[1]), chorda->labelValue);
+    QCOMPARE(int(labels[2]), 0);
+    QCOMPARE(int(labels[4]), 1);
+    bool unknown = false, builtIn = false;
+    for (const Warning& w : d.warnings) {
+      unknown |= w.code == "unknown-colors" && w.message.find("RGBA 10 20 30 255 (1 voxels)") != std::string::npos;
+      builtIn |= w.code == "builtin-color-table";
+    }
+    QVERIFY(unknown && builtIn);
+  }
+
   void countIsAnUpperBoundAndSlicesStopAtTheFirstGap() {
     QTemporaryDir dir;
     QDir().mkpath(dir.filePath("img"));

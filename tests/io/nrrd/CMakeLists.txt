@@ -2,7 +2,7 @@
 find_package(ZLIB REQUIRED)
 fivrs_add_test(test_nrrd
   SOURCES NrrdTest.h test_nrrd_main.cpp test_nrrd_real.cpp test_nrrd_synthetic.cpp test_nrrd_errors.cpp
-          test_nrrd_roundtrip.cpp test_nrrd_gzip.cpp
+          test_nrrd_roundtrip.cpp test_nrrd_gzip.cpp test_nrrd_materials.cpp
   LIBS fivrs_io_nrrd ZLIB::ZLIB)
 
 # libFuzzer target for the header parser and reader, only where the compiler provides libFuzzer.

@@ -58,6 +58,9 @@ class TestNrrd : public QObject {
   void labelmapWithoutSegmentationWritesSegments();
   void writeErrors();
 
+  // test_nrrd_materials.cpp
+  void segmentMaterialsRoundTrip();
+
  private:
   QTemporaryDir tmp_;
 };

@@ -214,15 +214,23 @@ void TestNrrd::writtenSegHeaderLooksLikeSlicers() {
   // The fixed fields are the same, byte for byte (number formatting included).
   for (int i = 0; i < 11; ++i) QCOMPARE(written.at(i), original.at(i));
   // Then the key:=value fields, sorted as Slicer sorts them, the same apart from recomputed
-  // extents and the Source/Master representation pair newer Slicers write.
+  // extents, the Source/Master representation pair newer Slicers write, and the workstation's
+  // own SegmentN_Fivrs* tissue fields (three per segment).
   std::vector<std::string> a, b;
+  std::size_t fivrs = 0;
   for (std::size_t i = 11; i < original.size(); ++i)
     if (original[i].find("_Extent:=") == std::string::npos) a.push_back(original[i]);
-  for (std::size_t i = 11; i < written.size(); ++i)
+  for (std::size_t i = 11; i < written.size(); ++i) {
+    if (written[i].find("_Fivrs") != std::string::npos) {
+      ++fivrs;
+      continue;
+    }
     if (written[i].find("_Extent:=") == std::string::npos &&
         written[i] != "Segmentation_SourceRepresentation:=Binary labelmap")
       b.push_back(written[i]);
+  }
   QCOMPARE(b, a);
+  QCOMPARE(fivrs, 3 * in->segmentation->segments().size());
   QVERIFY(std::is_sorted(written.begin() + 11, written.end()));
   QCOMPARE(written.back(), std::string("Segmentation_SourceRepresentation:=Binary labelmap"));
 }
