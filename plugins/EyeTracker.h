@@ -30,6 +30,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "sim/streams/GazeSample.h"
 
@@ -58,6 +59,51 @@ inline const char* trackerStateName(TrackerState s) {
   return "?";
 }
 
+// A calibration the tracker computes itself from targets the session shows (Pupil Capture: its
+// HMD calibration plugin, driven as Pupil's headset integrations drive it). The session shows
+// each target and tells the tracker where it was and when; the tracker fits its gaze mapping.
+struct CalibrationSetup {
+  int frameWidth = 1000, frameHeight = 1000;  // pixels of the view the targets are shown in
+};
+struct CalibrationReference {
+  double time = 0.0;             // session clock: the target was shown here at this time
+  double normX = 0, normY = 0;   // in the view, 0..1, origin bottom left
+  double mm[3] = {0, 0, 0};      // in the view camera's frame, mm: x right, y up, z ahead
+};
+enum class CalibrationState {
+  None,       // none asked for since start()
+  Running,    // started: references are being sent
+  Computing,  // all sent; the tracker fits its mapping (Pupil says when it is done, or not)
+  Succeeded,  // the tracker reported success
+  Failed,     // refused, no answer, lost, or the tracker reported failure: message says why
+};
+inline const char* calibrationStateName(CalibrationState s) {
+  switch (s) {
+    case CalibrationState::None: return "none";
+    case CalibrationState::Running: return "running";
+    case CalibrationState::Computing: return "computing";
+    case CalibrationState::Succeeded: return "succeeded";
+    case CalibrationState::Failed: return "failed";
+  }
+  return "?";
+}
+// Why a calibration failed; the numbers are the eye_calibration_failed event's value in the
+// recording (sim/streams/SimulationOutput.h).
+enum class CalibrationFailure {
+  None = 0,
+  Refused = 1,        // the tracker answered, but did not take a step
+  NoAnswer = 2,       // no reply, or the tracker was lost during the calibration
+  FewSamples = 3,     // too few confident pupil samples on the targets (the session's check)
+  TrackerFailed = 4,  // the tracker tried and reported failure (Pupil: calibration.failed)
+  NotConnected = 5,
+};
+struct CalibrationStatus {
+  CalibrationState state = CalibrationState::None;
+  CalibrationFailure failure = CalibrationFailure::None;
+  std::string message;          // what is going on, or what went wrong and what to do
+  uint64_t referencesSent = 0;  // reference points the tracker accepted
+};
+
 struct TrackerStatus {
   TrackerState state = TrackerState::Stopped;
   std::string message;   // one line for the GUI: what is going on, or what is wrong and what to do
@@ -70,6 +116,7 @@ struct TrackerStatus {
   double roundTripS = NAN;      // of the time-sync round trip the offset came from
   double lastSampleTime = NAN;  // session clock
   bool recording = false;       // the tracker's own recording is running (startRecording)
+  CalibrationStatus calibration;
 };
 
 class EyeTracker {
@@ -91,6 +138,15 @@ class EyeTracker {
   // tracker's thread as soon as it is connected; repeated after a reconnect while wanted.
   virtual void startRecording(const std::string& name) = 0;
   virtual void stopRecording() = 0;
+  // The tracker's own calibration (CalibrationSetup above). calibrates(): whether it has one; a
+  // tracker without one only validates the mapping it has. startCalibration() begins a new one
+  // (a running one is abandoned); references go in target by target; stopCalibration() asks for
+  // the fit. All return at once: the tracker's thread sends them in order, and
+  // status().calibration says how it went. A tracker that is not connected fails at once.
+  virtual bool calibrates() const { return false; }
+  virtual void startCalibration(const CalibrationSetup&) {}
+  virtual void addCalibrationReferences(const std::vector<CalibrationReference>&) {}
+  virtual void stopCalibration() {}
   // "Pupil Capture at tcp://127.0.0.1:50020"
   virtual std::string describe() const = 0;
 };
@@ -106,5 +162,6 @@ class EyeTrackerFactory {
 
 }  // namespace fivrs::eyetracking
 
-#define FIVRS_EYE_TRACKER_FACTORY_IID "org.fivrs.EyeTrackerFactory/1"
+// /2: the calibration calls (a plugin built against /1 has another vtable and is not loaded).
+#define FIVRS_EYE_TRACKER_FACTORY_IID "org.fivrs.EyeTrackerFactory/2"
 Q_DECLARE_INTERFACE(fivrs::eyetracking::EyeTrackerFactory, FIVRS_EYE_TRACKER_FACTORY_IID)

@@ -6,7 +6,9 @@
 //     hello      {protocol, pid, software_version}            first message after connecting
 //     heartbeat  {seq, time_s, frame_hz, haptic_hz, worst_tick_us, drill_on, burr, recording,
 //                 recording_bytes, recording_files, warning, status, eye_tracker {state,
-//                 message, gaze_samples, calibrating, validation_deg}}         every 250 ms
+//                 message, gaze_samples, calibrating, tracker_calibration (none, running,
+//                 computing, succeeded, failed), calibration_message (when failed),
+//                 validation_deg}}                                   every 250 ms
 //     reply      {id, ok, message}                              to every command
 //     log        {text}                                         what the session's log says
 //     bye        {files}                                        the session ends cleanly

@@ -18,6 +18,12 @@ namespace fivrs::session {
 
 namespace {
 constexpr double kPi = 3.14159265358979323846;
+// A target counts for the calibration with this many confident pupil samples in its settled
+// 1.5 s (a 120 Hz tracker gives 180 per eye); the calibration needs this many such targets.
+constexpr int kMinConfidentPupils = 30;
+constexpr int kMinCalibratedTargets = 7;
+constexpr double kValidationCountdownS = 2.0;  // after the calibration: the eyes are on the targets already
+constexpr double kFailureShownS = 10.0;        // a failure stays in the HUD this long
 }
 
 EyeTrackingSession::EyeTrackingSession(DrillSession* drill, vtkRenderer* renderer, QObject* parent)
@@ -74,9 +80,113 @@ eyetracking::TrackerStatus EyeTrackingSession::status() const {
 void EyeTrackingSession::calibrate() {
   calibrationWanted_ = false;
   resultKnown_ = false;
-  calibration_.start(now(), fovDeg_, aspect_);
+  failure_.clear();
+  const double t = now();
   drill_->noteEvent(sim::SimEventKind::EyeCalibrationStart);
-  emit logged(tr("Eye-tracker calibration: look at each green target until it moves."));
+  if (!tracker_->calibrates()) {
+    startValidation(t, -1);
+    emit logged(tr("Eye-tracker validation: look at each green target until it moves."));
+    return;
+  }
+  pass_ = Pass::Calibration;
+  trackerCalibrated_ = false;
+  referencesQueued_ = 0;
+  calibration_.start(t, fovDeg_, aspect_);
+  // The view the targets are shown in, as normalised positions of a 1000 px high frame at the
+  // eye view's aspect (hmd-eyes sends 1000 x 1000; the aspect keeps Pupil's fit isotropic).
+  eyetracking::CalibrationSetup setup;
+  setup.frameHeight = 1000;
+  setup.frameWidth = int(std::lround(1000 * aspect_));
+  tracker_->startCalibration(setup);
+  emit logged(tr("Eye-tracker calibration with %1: look at each green target until it moves.")
+                  .arg(QString::fromStdString(tracker_->describe())));
+}
+
+bool EyeTrackingSession::calibrating() const {
+  return calibration_.phase() == CalibrationSequence::Phase::Countdown ||
+         calibration_.phase() == CalibrationSequence::Phase::Target;
+}
+
+void EyeTrackingSession::startValidation(double t, double countdownS) {
+  pass_ = Pass::Validation;
+  calibration_.start(t, fovDeg_, aspect_, countdownS);
+}
+
+double EyeTrackingSession::targetDepth() const {
+  return calibration_.options().depthFraction * renderer_->GetActiveCamera()->GetDistance();
+}
+
+void EyeTrackingSession::sendReferences(int target) {
+  if (target < 0 || target >= calibration_.targetCount()) return;
+  // One reference point per 1/60 s of the settled window: the target was there all that time
+  // (hmd-eyes sends one per rendered frame; a slow frame rate must not starve Pupil's fit).
+  double from = 0, to = 0;
+  calibration_.referenceWindow(target, &from, &to);
+  const CalibrationSequence::Target& p = CalibrationSequence::targets(calibration_.options().extent)[std::size_t(target)];
+  const double depth = targetDepth(), tanV = calibration_.tanHalfVertical(), tanH = tanV * calibration_.aspect();
+  std::vector<eyetracking::CalibrationReference> refs;
+  const int count = int(std::floor((to - from) * 60 + 1e-6));
+  for (int n = 0; n < count; ++n) {
+    eyetracking::CalibrationReference r;
+    r.time = from + n / 60.0;
+    r.normX = p.x;
+    r.normY = p.y;
+    r.mm[0] = (2 * p.x - 1) * tanH * depth;
+    r.mm[1] = (2 * p.y - 1) * tanV * depth;
+    r.mm[2] = depth;
+    refs.push_back(r);
+  }
+  tracker_->addCalibrationReferences(refs);
+  referencesQueued_ += int(refs.size());
+}
+
+void EyeTrackingSession::finishCalibrationPass(double t) {
+  // Stopped in every case: Pupil's HMD plugin would otherwise stay active and ignore the next
+  // calibration's start.
+  tracker_->stopCalibration();
+  const int seen = calibration_.targetsWithConfidentPupils(kMinConfidentPupils);
+  if (seen < kMinCalibratedTargets) {
+    failCalibration(eyetracking::CalibrationFailure::FewSamples,
+                    tr("only %1 of %2 targets had confident pupil data (blinks, eye cameras, the headset's fit?); "
+                       "calibrate again")
+                        .arg(seen).arg(calibration_.targetCount()));
+    return;
+  }
+  const eyetracking::CalibrationStatus c = tracker_->status().calibration;
+  if (c.state == eyetracking::CalibrationState::Failed) return followTrackerCalibration(c);
+  trackerCalibrated_ = true;
+  drill_->noteEvent(sim::SimEventKind::EyeCalibrationSent, referencesQueued_);
+  emit logged(tr("Eye-tracker calibration sent (%1 of %2 targets with confident pupil data); now checking it: look at the targets again.")
+                  .arg(seen).arg(calibration_.targetCount()));
+  startValidation(t, kValidationCountdownS);
+}
+
+void EyeTrackingSession::followTrackerCalibration(const eyetracking::CalibrationStatus& c) {
+  if (pass_ == Pass::None || (pass_ == Pass::Validation && !trackerCalibrated_)) return;
+  if (c.state == eyetracking::CalibrationState::Failed)
+    failCalibration(c.failure, QString::fromStdString(c.message));
+}
+
+void EyeTrackingSession::failCalibration(eyetracking::CalibrationFailure why, const QString& message) {
+  pass_ = Pass::None;
+  trackerCalibrated_ = false;
+  calibration_.cancel();
+  failure_ = message;
+  failureUntil_ = now() + kFailureShownS;
+  drill_->noteEvent(sim::SimEventKind::EyeCalibrationFailed, double(int(why)));
+  emit logged(tr("Eye-tracker calibration failed: %1").arg(message));
+}
+
+void EyeTrackingSession::reportValidation() {
+  pass_ = Pass::None;
+  resultKnown_ = true;
+  const CalibrationSequence::Result r = calibration_.result();
+  drill_->noteEvent(sim::SimEventKind::EyeCalibrationResult, r.meanErrorDeg);
+  emit logged(r.targetsMeasured
+                  ? tr("Eye-tracker validation: %1 deg mean error (worst target %2 deg, %3 of %4 targets measured)")
+                        .arg(r.meanErrorDeg, 0, 'f', 2).arg(r.maxErrorDeg, 0, 'f', 2)
+                        .arg(r.targetsMeasured).arg(calibration_.targetCount())
+                  : tr("Eye-tracker validation: no confident gaze on any target; check the tracker and calibrate again."));
 }
 
 void EyeTrackingSession::poll(double verticalFovDeg, double aspect) {
@@ -104,24 +214,25 @@ void EyeTrackingSession::poll(double verticalFovDeg, double aspect) {
     if (s.connects == 1 && calibration_.phase() == CalibrationSequence::Phase::Idle) calibrationWanted_ = true;
   }
   lastState_ = s.state;
+  // A calibration started now makes `s` (read before it) stale for the calibration's state.
+  const bool startingNow = calibrationWanted_;
   if (calibrationWanted_) calibrate();
+  if (!startingNow) followTrackerCalibration(s.calibration);
 
   batch_.clear();
   tracker_->takeSamples(batch_);
   if (sim::GazeQueue* recorder = drill_->gazeInput()) recorder->push(batch_);
   for (const sim::GazeSample& g : batch_.gaze) calibration_.addGaze(g);
+  for (const sim::PupilSample& p : batch_.pupil) calibration_.addPupil(p);
 
   const double t = now();
+  const int shown = calibration_.phase() == CalibrationSequence::Phase::Target ? calibration_.targetIndex() : -1;
   if (calibration_.advance(t)) {
-    if (calibration_.phase() == CalibrationSequence::Phase::Done) {
-      resultKnown_ = true;
-      const CalibrationSequence::Result r = calibration_.result();
-      drill_->noteEvent(sim::SimEventKind::EyeCalibrationResult, r.meanErrorDeg);
-      emit logged(r.targetsMeasured
-                      ? tr("Eye-tracker validation: %1 deg mean error (worst target %2 deg, %3 of %4 targets measured)")
-                            .arg(r.meanErrorDeg, 0, 'f', 2).arg(r.maxErrorDeg, 0, 'f', 2)
-                            .arg(r.targetsMeasured).arg(calibration_.targetCount())
-                      : tr("Eye-tracker validation: no confident gaze on any target; check the tracker and calibrate again."));
+    if (pass_ == Pass::Calibration) {
+      if (shown >= 0) sendReferences(shown);
+      if (calibration_.phase() == CalibrationSequence::Phase::Done) finishCalibrationPass(t);
+    } else if (pass_ == Pass::Validation && calibration_.phase() == CalibrationSequence::Phase::Done) {
+      reportValidation();
     }
   }
   placeTarget();
@@ -155,13 +266,20 @@ void EyeTrackingSession::placeTarget() {
 QString EyeTrackingSession::hudText() const {
   if (!tracker_) return {};
   const double t = now();
+  const bool calibrationPass = pass_ == Pass::Calibration;
   switch (calibration_.phase()) {
     case CalibrationSequence::Phase::Countdown:
-      return tr("Eye calibration in %1 s: look at the green targets").arg(int(std::ceil(calibration_.secondsLeft(t))));
+      return calibrationPass || !trackerCalibrated_
+                 ? tr("Eye calibration in %1 s: look at the green targets").arg(int(std::ceil(calibration_.secondsLeft(t))))
+                 : tr("Checking the calibration in %1 s: look at the targets again").arg(int(std::ceil(calibration_.secondsLeft(t))));
     case CalibrationSequence::Phase::Target:
-      return tr("Look at the target (%1 of %2)").arg(calibration_.targetIndex() + 1).arg(calibration_.targetCount());
+      return tr("%1: look at the target (%2 of %3)")
+          .arg(calibrationPass ? tr("Calibrating") : tr("Checking"))
+          .arg(calibration_.targetIndex() + 1)
+          .arg(calibration_.targetCount());
     default: break;
   }
+  if (!failure_.isEmpty() && t < failureUntil_) return tr("Eye calibration failed: %1").arg(failure_);
   const eyetracking::TrackerStatus s = tracker_->status();
   if (s.state == eyetracking::TrackerState::Connected) return {};
   return tr("Eye tracker %1: %2").arg(eyetracking::trackerStateName(s.state), QString::fromStdString(s.message));

@@ -3,6 +3,13 @@
 // samples handed to the recorder on the session clock, its connection state noted in the
 // recording and shown in the HUD, and the 9-target calibration / validation drawn in the scene
 // (a 3D target, so both HMD eyes see it at its depth).
+//
+// "Calibrate eyes" with a tracker that calibrates itself (Pupil Capture): a calibration pass
+// first (its targets' positions and times go to the tracker, target by target, and the tracker
+// fits its gaze mapping), then the validation pass measures the new mapping. A tracker that
+// cannot calibrate gets the validation pass only. Failures (the tracker refuses or does not
+// answer, too few confident pupil samples on the targets, the tracker's fit fails) end the
+// calibration: shown in the HUD, logged and recorded as eye_calibration_failed.
 #include <QObject>
 #include <QString>
 #include <memory>
@@ -45,6 +52,8 @@ class EyeTrackingSession : public QObject {
   QString hudText() const;
   eyetracking::TrackerStatus status() const;
   const CalibrationSequence& calibration() const { return calibration_; }
+  // A calibration or validation pass is showing its countdown or targets.
+  bool calibrating() const;
   bool calibrationResultKnown() const { return resultKnown_; }
   CalibrationSequence::Result calibrationResult() const { return calibration_.result(); }
 
@@ -52,14 +61,32 @@ class EyeTrackingSession : public QObject {
   void logged(const QString& text);
 
  private:
+  enum class Pass { None, Calibration, Validation };
+
   void placeTarget();
   double now() const;
+  // The finished calibration target's reference points to the tracker.
+  void sendReferences(int target);
+  // The calibration pass showed its last target: stop, judge, validate.
+  void finishCalibrationPass(double t);
+  void startValidation(double t, double countdownS);
+  void reportValidation();
+  // What the tracker says about its calibration, while ours runs.
+  void followTrackerCalibration(const eyetracking::CalibrationStatus& c);
+  void failCalibration(eyetracking::CalibrationFailure why, const QString& message);
+  // The calibration target's depth in the view (scene mm): 0.8 x the camera's focal distance.
+  double targetDepth() const;
 
   DrillSession* drill_;
   vtkRenderer* renderer_;
   std::unique_ptr<eyetracking::EyeTracker> tracker_;
   QString url_;
-  CalibrationSequence calibration_;
+  CalibrationSequence calibration_;  // the pass running: calibration targets, then validation
+  Pass pass_ = Pass::None;
+  bool trackerCalibrated_ = false;  // this validation follows the tracker's own calibration
+  int referencesQueued_ = 0;        // reference points handed to the tracker in this calibration
+  QString failure_;                 // the last calibration failure, shown for a while
+  double failureUntil_ = -1;
   bool calibrationWanted_ = false, resultKnown_ = false;
   double fovDeg_ = 30, aspect_ = 1;
   eyetracking::TrackerState lastState_ = eyetracking::TrackerState::Stopped;

@@ -322,8 +322,10 @@ QJsonObject ImmersiveSession::eyeTrackerJson() const {
   QJsonObject o{{"state", eyetracking::trackerStateName(s.state)},
                 {"message", QString::fromStdString(s.message)},
                 {"gaze_samples", qint64(s.gazeSamples)},
-                {"calibrating", eyes_->calibration().phase() == CalibrationSequence::Phase::Countdown ||
-                                    eyes_->calibration().phase() == CalibrationSequence::Phase::Target}};
+                {"calibrating", eyes_->calibrating()},
+                {"tracker_calibration", eyetracking::calibrationStateName(s.calibration.state)}};
+  if (s.calibration.state == eyetracking::CalibrationState::Failed)
+    o.insert("calibration_message", QString::fromStdString(s.calibration.message));
   if (eyes_->calibrationResultKnown()) o.insert("validation_deg", eyes_->calibrationResult().meanErrorDeg);
   return o;
 }

@@ -12,7 +12,8 @@ add_library(fivrs_eyetracker_pupil MODULE
   PupilPlugin.cpp pupil.json
   PupilTracker.cpp PupilTracker.h
   PupilRemote.cpp PupilRemote.h
-  PupilDecoder.cpp PupilDecoder.h)
+  PupilDecoder.cpp PupilDecoder.h
+  PupilCalibration.cpp PupilCalibration.h)
 fivrs_module_headers(fivrs_eyetracker_pupil plugins/pupil)
 target_include_directories(fivrs_eyetracker_pupil SYSTEM PRIVATE ${FIVRS_MSGPACK_INCLUDE_DIR})
 # Header-only msgpack without Boost (its CMake package would require Boost).

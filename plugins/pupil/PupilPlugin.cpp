@@ -1,7 +1,9 @@
 // The Qt plugin: makes PupilTrackers for pupil://HOST:PORT. Optional query items (for tests and
 // slow networks): timeout_ms (each Pupil Remote reply, default 1000), retry_s (between
-// connection attempts, 1), data_timeout_s (no data this long: probe, 1), resync_s (10).
+// connection attempts, 1), data_timeout_s (no data this long: probe, 1), resync_s (10), and
+// calibration_plugin (Pupil Capture's HMD calibration plugin, default HMD_Calibration).
 #include <QObject>
+#include <QRegularExpression>
 #include <QUrlQuery>
 
 #include "PupilTracker.h"
@@ -32,6 +34,14 @@ class PupilTrackerFactory : public QObject, public EyeTrackerFactory {
     if (o.port < 1 || o.port > 65535) return fail(QStringLiteral("port %1 is not 1..65535").arg(o.port));
     const QUrlQuery query(url);
     for (const auto& [key, value] : query.queryItems()) {
+      if (key == QLatin1String("calibration_plugin")) {
+        // A Python class name of Pupil Capture's: letters, digits and underscores.
+        static const QRegularExpression name(QStringLiteral("^[A-Za-z_][A-Za-z0-9_]*$"));
+        if (!name.match(value).hasMatch())
+          return fail(QStringLiteral("calibration_plugin=%1 is not a plugin name (e.g. HMD_Calibration, HMD3DChoreographyPlugin)").arg(value));
+        o.calibrationPlugin = value.toStdString();
+        continue;
+      }
       bool ok = false;
       const double v = value.toDouble(&ok);
       if (!ok || !(v > 0)) return fail(QStringLiteral("%1=%2 is not a positive number").arg(key, value));
@@ -40,7 +50,7 @@ class PupilTrackerFactory : public QObject, public EyeTrackerFactory {
       else if (key == QLatin1String("data_timeout_s")) o.dataTimeoutS = v;
       else if (key == QLatin1String("resync_s")) o.resyncSeconds = v;
       else
-        return fail(QStringLiteral("unknown option '%1' (known: timeout_ms, retry_s, data_timeout_s, resync_s)").arg(key));
+        return fail(QStringLiteral("unknown option '%1' (known: timeout_ms, retry_s, data_timeout_s, resync_s, calibration_plugin)").arg(key));
     }
     return std::make_unique<PupilTracker>(o);
   }

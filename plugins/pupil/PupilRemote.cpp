@@ -23,6 +23,15 @@ void PupilRemote::close() {
 }
 
 std::optional<std::string> PupilRemote::request(const std::string& command) {
+  return exchange(&command, 1, command.substr(0, command.find(' ')));
+}
+
+std::optional<std::string> PupilRemote::notify(const std::string& subject, const std::string& payload) {
+  const std::string frames[2] = {"notify." + subject, payload};
+  return exchange(frames, 2, frames[0]);
+}
+
+std::optional<std::string> PupilRemote::exchange(const std::string* frames, int count, const std::string& what) {
   using Clock = std::chrono::steady_clock;
   try {
     if (!socket_) {
@@ -33,10 +42,13 @@ std::optional<std::string> PupilRemote::request(const std::string& command) {
       socket_->connect(endpoint_);
     }
     // A REQ socket queues the request while it is not connected yet: this does not block.
-    if (!socket_->send(zmq::buffer(command), zmq::send_flags::dontwait)) {
-      error_ = "cannot send '" + command + "' to " + endpoint_ + " (queue full)";
-      close();
-      return std::nullopt;
+    for (int n = 0; n < count; ++n) {
+      const auto flags = n + 1 < count ? zmq::send_flags::dontwait | zmq::send_flags::sndmore : zmq::send_flags::dontwait;
+      if (!socket_->send(zmq::buffer(frames[n]), flags)) {
+        error_ = "cannot send '" + what + "' to " + endpoint_ + " (queue full)";
+        close();
+        return std::nullopt;
+      }
     }
     const auto deadline = Clock::now() + std::chrono::milliseconds(timeoutMs_);
     for (;;) {
@@ -66,7 +78,7 @@ std::optional<std::string> PupilRemote::request(const std::string& command) {
       }
       return reply.to_string();
     }
-    error_ = "no answer to '" + command.substr(0, command.find(' ')) + "' from " + endpoint_ + " within " +
+    error_ = "no answer to '" + what + "' from " + endpoint_ + " within " +
              std::to_string(timeoutMs_) + " ms";
   } catch (const zmq::error_t& e) {
     error_ = std::string("ZeroMQ error talking to ") + endpoint_ + ": " + e.what();

@@ -27,6 +27,9 @@ class PupilRemote {
   // The reply, or nullopt (then error() says why: no reply within the timeout, cancelled, a ZMQ
   // error) and the socket is closed.
   std::optional<std::string> request(const std::string& command);
+  // A notification, as Pupil Remote takes them: two frames, "notify.<subject>" and the msgpack
+  // payload. The reply (Pupil Capture answers "Notification received.") or nullopt as request().
+  std::optional<std::string> notify(const std::string& subject, const std::string& payload);
   const std::string& error() const { return error_; }
   // Closes the socket (the next request connects again).
   void close();
@@ -38,6 +41,9 @@ class PupilRemote {
   std::string endpoint_;
   int timeoutMs_;
   std::function<bool()> cancelled_;
+  // Sends `frames` as one message and awaits the one-frame reply; `what` names it in errors.
+  std::optional<std::string> exchange(const std::string* frames, int count, const std::string& what);
+
   std::unique_ptr<zmq::socket_t> socket_;
   std::string error_;
 };

@@ -10,6 +10,7 @@
 #include <optional>
 #include <zmq.hpp>
 
+#include "PupilCalibration.h"
 #include "PupilDecoder.h"
 #include "PupilRemote.h"
 
@@ -39,6 +40,12 @@ std::string formatTime(double t) {
 }
 
 std::string quoted(const std::string& s) { return "'" + s.substr(0, 60) + "'"; }
+
+// Pupil Remote's answers to a notification: Pupil 1.x says it was received, later versions that
+// it was forwarded to the plugins. Anything else is a refusal.
+bool notificationAccepted(const std::string& reply) {
+  return reply == "Notification received." || reply == "Message forwarded.";
+}
 
 }  // namespace
 
@@ -73,6 +80,7 @@ class PupilTracker::Connection {
       sub_->connect("tcp://" + t_.options_.host + ":" + std::to_string(subPort_));
       sub_->set(zmq::sockopt::subscribe, "gaze.");
       sub_->set(zmq::sockopt::subscribe, "pupil.");
+      sub_->set(zmq::sockopt::subscribe, "notify.calibration.");
     } catch (const zmq::error_t& e) {
       return fail("cannot subscribe to port " + std::to_string(subPort_) + " of " + t_.options_.host + ": " + e.what());
     }
@@ -100,6 +108,7 @@ class PupilTracker::Connection {
       if (waitingNoted_) t_.note(connectedMessage()), waitingNoted_ = false;
     }
     if (!sendRecordingCommands()) return false;
+    if (!sendCalibrationSteps()) return false;
     const double quiet = seconds(now - lastData_);
     if (quiet > t_.options_.dataTimeoutS && seconds(now - lastProbe_) > t_.options_.dataTimeoutS) {
       lastProbe_ = now;
@@ -197,6 +206,10 @@ class PupilTracker::Connection {
         continue;
       }
       const std::string_view name(static_cast<const char*>(topic.data()), topic.size());
+      if (name.rfind("notify.", 0) == 0) {
+        takeCalibrationNotice(payload);
+        continue;
+      }
       const PupilDecoder::Result r = decoder_.decode(name, payload.data(), payload.size(), offset_, batch_);
       if (r == PupilDecoder::Result::Invalid) ++rejected;
       if (name.rfind("pupil.", 0) == 0) pupilNews = true;
@@ -269,6 +282,78 @@ class PupilTracker::Connection {
     return true;
   }
 
+  // Sends the calibration's queued notifications in order. A refusal fails the calibration (the
+  // connection is fine); no answer fails it and loses the connection (as any request).
+  bool sendCalibrationSteps() {
+    for (;;) {
+      CalibrationStep step;
+      uint64_t generation;
+      {
+        std::lock_guard<std::mutex> lock(t_.mutex_);
+        if (t_.calibrationSteps_.empty()) return true;
+        step = std::move(t_.calibrationSteps_.front());
+        t_.calibrationSteps_.pop_front();
+        generation = t_.calibrationGeneration_;
+      }
+      std::vector<PupilNotification> out;
+      if (step.kind == CalibrationStep::Kind::Start) {
+        // The references go out in Pupil time: measure the offset afresh with "t".
+        if (!syncClock(false)) {
+          failCalibration(generation, CalibrationFailure::NoAnswer, "no answer from Pupil Capture to 't' before the calibration (" + error + ")");
+          return false;
+        }
+        out = {startPluginNotification(t_.options_.calibrationPlugin), shouldStartNotification(step.setup)};
+      } else if (step.kind == CalibrationStep::Kind::References) {
+        out = {referenceNotification(step.references, offset_)};
+      } else {
+        out = {shouldStopNotification()};
+      }
+      for (const PupilNotification& n : out) {
+        const std::optional<std::string> reply = remote_.notify(n.subject, n.payload);
+        if (!reply) {
+          failCalibration(generation, CalibrationFailure::NoAnswer, "no answer from Pupil Capture to " + n.subject + " (" + remote_.error() + ")");
+          return fail(remote_.error());
+        }
+        if (!notificationAccepted(*reply)) {
+          failCalibration(generation, CalibrationFailure::Refused, "Pupil Capture refused " + n.subject + " (it answered " + quoted(*reply) +
+                                          "); check that its Pupil Remote and the " + t_.options_.calibrationPlugin +
+                                          " plugin are available, then calibrate again");
+          return true;
+        }
+      }
+      std::lock_guard<std::mutex> lock(t_.mutex_);
+      if (generation != t_.calibrationGeneration_) continue;  // a newer calibration replaced it
+      CalibrationStatus& c = t_.status_.calibration;
+      if (step.kind == CalibrationStep::Kind::References) c.referencesSent += 2 * step.references.size();
+      if (step.kind == CalibrationStep::Kind::Stop && c.state == CalibrationState::Running) {
+        c.state = CalibrationState::Computing;
+        c.message = "sent " + std::to_string(c.referencesSent) + " reference points to Pupil Capture's " +
+                    t_.options_.calibrationPlugin + "; it fits the gaze mapping";
+      }
+    }
+  }
+
+  void failCalibration(uint64_t generation, CalibrationFailure failure, const std::string& why) {
+    std::lock_guard<std::mutex> lock(t_.mutex_);
+    if (generation == t_.calibrationGeneration_) t_.failCalibrationLocked(failure, why);
+  }
+
+  // notify.calibration.successful / .failed from Pupil (other subjects: started, stopped...).
+  void takeCalibrationNotice(const zmq::message_t& payload) {
+    const std::optional<CalibrationNotice> notice = readCalibrationNotice(payload.data(), payload.size());
+    if (!notice) return;
+    std::lock_guard<std::mutex> lock(t_.mutex_);
+    CalibrationStatus& c = t_.status_.calibration;
+    if (c.state != CalibrationState::Running && c.state != CalibrationState::Computing) return;
+    if (notice->succeeded) {
+      c.state = CalibrationState::Succeeded;
+      c.message = "Pupil Capture calibrated its gaze mapping from " + std::to_string(c.referencesSent) + " reference points";
+    } else {
+      t_.failCalibrationLocked(CalibrationFailure::TrackerFailed, "Pupil Capture's calibration failed: " + notice->reason +
+                               " (check the eye cameras' pupil detection and the headset's fit, then calibrate again)");
+    }
+  }
+
   PupilTracker& t_;
   zmq::context_t& context_;
   PupilRemote remote_;
@@ -329,6 +414,39 @@ void PupilTracker::stopRecording() {
   recordingWanted_ = false;
 }
 
+void PupilTracker::startCalibration(const CalibrationSetup& setup) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  ++calibrationGeneration_;
+  calibrationSteps_.clear();
+  status_.calibration = CalibrationStatus{};
+  if (status_.state != TrackerState::Connected) {
+    failCalibrationLocked(CalibrationFailure::NotConnected, "not connected to Pupil Capture at " + endpoint_ + " (" + status_.message + ")");
+    return;
+  }
+  status_.calibration.state = CalibrationState::Running;
+  status_.calibration.message = "calibrating with Pupil Capture's " + options_.calibrationPlugin;
+  calibrationSteps_.push_back({CalibrationStep::Kind::Start, setup, {}});
+}
+
+void PupilTracker::addCalibrationReferences(const std::vector<CalibrationReference>& references) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (status_.calibration.state != CalibrationState::Running || references.empty()) return;
+  calibrationSteps_.push_back({CalibrationStep::Kind::References, {}, references});
+}
+
+void PupilTracker::stopCalibration() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (status_.calibration.state != CalibrationState::Running) return;
+  calibrationSteps_.push_back({CalibrationStep::Kind::Stop, {}, {}});
+}
+
+void PupilTracker::failCalibrationLocked(CalibrationFailure failure, const std::string& why) {
+  calibrationSteps_.clear();
+  status_.calibration.state = CalibrationState::Failed;
+  status_.calibration.failure = failure;
+  status_.calibration.message = why;
+}
+
 void PupilTracker::setState(TrackerState state, const std::string& message) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (state == TrackerState::Connected) ++status_.connects;
@@ -360,6 +478,13 @@ void PupilTracker::run() {
         }
         session.close();
         if (stop_.load()) break;
+        {
+          // Pupil Capture lost what it was sent (or is gone): this calibration cannot finish.
+          std::lock_guard<std::mutex> lock(mutex_);
+          const CalibrationState c = status_.calibration.state;
+          if (c == CalibrationState::Running || c == CalibrationState::Computing)
+            failCalibrationLocked(CalibrationFailure::NoAnswer, "lost Pupil Capture during the calibration (" + session.error + "); calibrate again when it is back");
+        }
         setState(TrackerState::Reconnecting, "lost Pupil Capture at " + endpoint_ + " (" + session.error +
                                                  "); retrying every " + std::to_string(int(options_.retrySeconds + 0.5)) + " s");
         continue;  // a first attempt at once: a short hiccup may be over already

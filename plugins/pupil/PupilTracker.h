@@ -12,8 +12,14 @@
 //     Reconnecting, sockets closed, a new connection tried every retrySeconds, and the clock
 //     synced again (a restarted Pupil Capture starts a new clock).
 // Recording: startRecording() sends "R <name>", stopRecording() "r" (as soon as connected).
+// Calibration: Pupil Capture's HMD calibration plugin (PupilCalibration.h), its notifications
+// sent in order by the tracker's thread through Pupil Remote; the results Pupil publishes
+// (notify.calibration.*) come on the subscription. The reference time stamps go out in Pupil
+// time: the session time plus the offset measured with "t" (measured again just before the
+// calibration starts).
 #include <atomic>
 #include <cstdint>
+#include <deque>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -35,6 +41,10 @@ struct PupilOptions {
   // Samples whose time is further than this from the session clock are rejected (data of an
   // old clock, before "T" took effect, or garbage).
   double maxClockErrorS = 5.0;
+  // Pupil Capture's headset calibration plugin: "HMD_Calibration" (2D, Pupil 1.x, hmd-eyes'
+  // default), "HMD_Calibration_3D" or, for Pupil 2 and later, "HMD3DChoreographyPlugin" (both
+  // read mm_pos). URL: ?calibration_plugin=NAME.
+  std::string calibrationPlugin = "HMD_Calibration";
 };
 
 class PupilTracker : public EyeTracker {
@@ -49,6 +59,10 @@ class PupilTracker : public EyeTracker {
   void startRecording(const std::string& name) override;
   void stopRecording() override;
   std::string describe() const override;
+  bool calibrates() const override { return true; }
+  void startCalibration(const CalibrationSetup& setup) override;
+  void addCalibrationReferences(const std::vector<CalibrationReference>& references) override;
+  void stopCalibration() override;
 
   const PupilOptions& options() const { return options_; }
 
@@ -59,6 +73,15 @@ class PupilTracker : public EyeTracker {
   void run();
   void setState(TrackerState state, const std::string& message);
   void note(const std::string& message);  // message only
+  // The calibration ends in failure (under mutex_): its steps not sent yet are dropped.
+  void failCalibrationLocked(CalibrationFailure failure, const std::string& why);
+
+  // One notification of a calibration, queued for the tracker's thread.
+  struct CalibrationStep {
+    enum class Kind { Start, References, Stop } kind = Kind::Start;
+    CalibrationSetup setup;
+    std::vector<CalibrationReference> references;
+  };
 
   PupilOptions options_;
   std::string endpoint_;
@@ -71,6 +94,8 @@ class PupilTracker : public EyeTracker {
   TrackerStatus status_;
   bool recordingWanted_ = false;  // what startRecording()/stopRecording() asked for
   std::string recordingName_;
+  std::deque<CalibrationStep> calibrationSteps_;
+  uint64_t calibrationGeneration_ = 0;  // one more per startCalibration()
 
   // The tracker's thread only: what Pupil Capture was last told (kept across reconnects).
   bool remoteRecording_ = false;

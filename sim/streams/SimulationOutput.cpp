@@ -20,6 +20,8 @@ const char* simEventKindName(SimEventKind kind) {
     case SimEventKind::EyeCalibrationResult: return "eye_calibration_result";
     case SimEventKind::EyeTrackerConnected: return "eye_tracker_connected";
     case SimEventKind::EyeTrackerLost: return "eye_tracker_lost";
+    case SimEventKind::EyeCalibrationSent: return "eye_calibration_sent";
+    case SimEventKind::EyeCalibrationFailed: return "eye_calibration_failed";
   }
   return "unknown";
 }

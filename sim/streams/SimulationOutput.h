@@ -80,6 +80,9 @@ enum class SimEventKind : uint8_t {
   EyeCalibrationResult,  // value = validation accuracy, mean angular error in degrees
   EyeTrackerConnected,
   EyeTrackerLost,
+  EyeCalibrationSent,    // the targets went to the tracker's own calibration; value = reference points
+  EyeCalibrationFailed,  // value = why: 1 refused, 2 no answer / lost, 3 too few confident pupil
+                         // samples, 4 the tracker's fit failed, 5 not connected
 };
 
 // The recording's events/kind spelling: "drill_on", "warning_enter"...

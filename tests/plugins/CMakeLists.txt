@@ -18,6 +18,10 @@ fivrs_add_test(test_pupil_tracker SOURCES test_pupil_tracker.cpp PupilStandIn.h 
 add_dependencies(test_pupil_tracker fivrs_eyetracker_pupil)
 target_compile_definitions(test_pupil_tracker PRIVATE FIVRS_PUPIL_STANDIN="${FIVRS_PUPIL_STANDIN}")
 set_tests_properties(test_pupil_tracker PROPERTIES TIMEOUT 120)
+fivrs_add_test(test_pupil_calibration SOURCES test_pupil_calibration.cpp PupilStandIn.h LIBS fivrs_eyetracking)
+add_dependencies(test_pupil_calibration fivrs_eyetracker_pupil)
+target_compile_definitions(test_pupil_calibration PRIVATE FIVRS_PUPIL_STANDIN="${FIVRS_PUPIL_STANDIN}")
+set_tests_properties(test_pupil_calibration PROPERTIES TIMEOUT 120)
 
 # The decoder is compiled in (it lives inside the plugin module).
 find_path(FIVRS_MSGPACK_INCLUDE_DIR msgpack.hpp)

@@ -1,6 +1,7 @@
 #pragma once
 // Runs tests/plugins/pupil_standin.py (a stand-in Pupil Capture) as a child process and reads
-// what it says: "ready <port> <pub port>", then "cmd <command> [mono <s>]" per command received.
+// what it says: "ready <port> <pub port>", then "cmd <command> [mono <s>]" per command received,
+// "notify ..." per notification and "calibration ok|error ..." (its check of a calibration).
 #include <netinet/in.h>
 #include <sys/socket.h>
 #include <time.h>
@@ -76,6 +77,14 @@ class PupilStandIn {
     QStringList out;
     for (const QString& l : lines_)
       if (l.startsWith(QLatin1String("cmd "))) out.append(l.mid(4));
+    return out;
+  }
+  // Its other lines that start with `prefix` ("notify ", "calibration "), prefix removed.
+  QStringList lines(const QString& prefix) {
+    read();
+    QStringList out;
+    for (const QString& l : lines_)
+      if (l.startsWith(prefix)) out.append(l.mid(prefix.size()));
     return out;
   }
   bool saw(const QString& prefix) {
