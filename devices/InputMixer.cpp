@@ -80,6 +80,7 @@ InputMixer::Entry* InputMixer::find(const QObject* device) {
 
 void InputMixer::setHapticWorkspace(const HapticWorkspace& workspace, WorkspaceAnchor anchor) {
   tracker_.setWorkspace(workspace);
+  anchor_ = anchor;
   if (anchor == WorkspaceAnchor::KeepGoal) tracker_.detachAbsolute();
   for (const Entry& e : entries_)
     if (auto* haptic = qobject_cast<HapticDevice*>(e.device.data())) haptic->setWorkspaceRotation(tracker_.workspace().rotation);

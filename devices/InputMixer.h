@@ -34,6 +34,8 @@ class InputMixer : public QObject {
  public:
   explicit InputMixer(sim::LatestValue<sim::DrillInput>* output = nullptr, QObject* parent = nullptr);
 
+  enum class WorkspaceAnchor { Absolute, KeepGoal };  // see setHapticWorkspace
+
   // Devices are not owned; one that is destroyed counts as disconnected.
   void addDevice(InputDevice* device);
   void removeDevice(InputDevice* device);
@@ -44,14 +46,18 @@ class InputMixer : public QObject {
   double defaultSpeed() const { return defaultSpeed_; }
   void setPedalThreshold(double threshold);              // pressed above this (default 0.05)
   // With a haptic device attached its pose wins on the next tick; place it with the workspace.
-  void setGoal(const Pose& goal) { tracker_.setGoal(goal); publish(); }
+  // With a KeepGoal workspace the stylus re-anchors on the new goal (a session placing the drill).
+  void setGoal(const Pose& goal) {
+    tracker_.setGoal(goal);
+    if (anchor_ == WorkspaceAnchor::KeepGoal) tracker_.detachAbsolute();
+    publish();
+  }
   void setGoalBounds(const Vec3& lo, const Vec3& hi) { tracker_.setBounds(lo, hi); publish(); }
   void setMotionFrame(const Quat& cameraToLps) { tracker_.setMotionFrame(cameraToLps); }
   // The haptic device's workspace mapping; its rotation also turns the force back into the device
   // frame. Absolute: the mapping places the stylus exactly (its offset counts). KeepGoal: the
   // offset is re-computed on the next tick so the drill continues from its current goal, as after
   // a clutch (a device that attaches mid-session never makes the drill jump).
-  enum class WorkspaceAnchor { Absolute, KeepGoal };
   void setHapticWorkspace(const HapticWorkspace& workspace, WorkspaceAnchor anchor = WorkspaceAnchor::Absolute);
   const HapticWorkspace& hapticWorkspace() const { return tracker_.workspace(); }
   void setBurr(const sim::Burr& burr) { burr_ = burr; }  // sync with the simulation, no signal
@@ -130,6 +136,7 @@ class InputMixer : public QObject {
   bool pedalArmed_ = false;   // the pedal was seen released since it attached / since a loss
   bool hadPedal_ = false;
   bool hadHaptic_ = false;
+  WorkspaceAnchor anchor_ = WorkspaceAnchor::Absolute;
 };
 
 }  // namespace fivrs::devices

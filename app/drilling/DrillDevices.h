@@ -10,6 +10,7 @@ namespace fivrs {
 class DrillSession;
 namespace devices {
 class DeviceMonitor;
+class HapticDevice;
 class InputDevice;
 class KeyboardMouseDevice;
 }  // namespace devices
@@ -29,6 +30,8 @@ class DrillDevices : public QObject {
   void deviceConnected(fivrs::devices::InputDevice* device);
 
  private:
+  void useSavedWorkspace(devices::HapticDevice* haptic);
+
   DrillSession* session_;
   devices::KeyboardMouseDevice* keyboard_;
   devices::DeviceMonitor* monitor_;

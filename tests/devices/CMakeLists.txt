@@ -27,3 +27,4 @@ fivrs_add_test(test_devices_haptic_backends SOURCES test_devices_haptic_backends
   LIBS fivrs_devices fivrs_standin_hd fivrs_standin_dhd)
 target_compile_definitions(test_devices_haptic_backends PRIVATE
   FIVRS_STANDIN_HD="$<TARGET_FILE:fivrs_standin_hd>" FIVRS_STANDIN_DHD="$<TARGET_FILE:fivrs_standin_dhd>")
+fivrs_add_test(test_devices_haptic_workspace SOURCES test_devices_haptic_workspace.cpp LIBS fivrs_devices)

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "StandIns.h"
+#include "devices/DeviceMonitor.h"
 #include "devices/InputMixer.h"
 #include "devices/PoseMath.h"
 #include "sim/streams/PoseGlm.h"
@@ -360,6 +361,69 @@ class TestDevicesHapticBackends : public QObject {
     QVERIFY2(error.contains(QLatin1String("could be opened")), qPrintable(error));
     QVERIFY2(error.contains(backend == 0 ? QLatin1String("HD_COMM_ERROR") : QLatin1String("DHD_ERROR_NO_DEVICE_FOUND")), qPrintable(error));
     QCOMPARE(s.state() & 1, 0);
+  }
+
+  // What makes `fivrs` pick up a Touch or a Force Dimension device: the monitor creates a back-end
+  // whose library loads and whose device opens, and reopens it after an error.
+  void monitorPicksUpBothBackEndsAndReopensAfterAnError() {
+    DeviceMonitorOptions o;
+    o.hid = false;
+    o.joysticks = false;
+    o.libusbHotplug = false;
+    o.openHapticsLibrary = test::openHapticsStandIn().library;
+    o.forceDimensionLibrary = test::forceDimensionStandIn().library;
+    DeviceMonitor monitor(o);
+    QSignalSpy added(&monitor, &DeviceMonitor::deviceAdded);
+    monitor.start();
+    QCOMPARE(added.count(), 2);
+    HapticServoDevice* touch = nullptr;
+    for (InputDevice* d : monitor.devices()) {
+      QVERIFY(qobject_cast<HapticDevice*>(d));
+      QVERIFY2(d->isConnected(), qPrintable(d->statusMessage()));
+      if (d->id() == QLatin1String("haptic:openhaptics:default")) touch = qobject_cast<HapticServoDevice*>(d);
+    }
+    QVERIFY(touch);
+    QCOMPARE(touch->displayName(), QStringLiteral("Touch (stand-in)"));
+    QVERIFY2(monitor.hapticStatus().join(QLatin1Char('\n')).contains(QLatin1String("OpenHaptics: Touch (stand-in)")),
+             qPrintable(monitor.hapticStatus().join(QLatin1Char('\n'))));
+
+    test::openHapticsStandIn().injectError(0x0302, -1);
+    QTRY_VERIFY(touch->faulted());
+    touch->poll();
+    QCOMPARE(touch->connectionState(), ConnectionState::Error);
+    monitor.rescan();  // the device answers again
+    QVERIFY2(touch->isConnected(), qPrintable(touch->statusMessage()));
+    QCOMPARE(added.count(), 2);  // the same device, reopened
+    QCOMPARE(monitor.devices().size(), qsizetype(2));
+    monitor.stop();
+  }
+
+  void monitorSaysWhyThereIsNoHapticDevice() {
+    DeviceMonitorOptions o;
+    o.hid = false;
+    o.joysticks = false;
+    o.libusbHotplug = false;
+    o.openHapticsLibrary = QStringLiteral("/nonexistent/libHD.so");
+    o.forceDimensionLibrary = QStringLiteral("/nonexistent/libdhd.so");
+    DeviceMonitor monitor(o);
+    monitor.start();
+    QVERIFY(monitor.devices().isEmpty());
+    const QStringList status = monitor.hapticStatus();
+    QCOMPARE(status.size(), qsizetype(2));
+    QVERIFY2(status[0].startsWith(QLatin1String("OpenHaptics: The OpenHaptics library '/nonexistent/libHD.so' could not be loaded")),
+             qPrintable(status[0]));
+    QVERIFY2(status[1].contains(QLatin1String("FIVRS_DHD_LIBRARY")), qPrintable(status[1]));
+    monitor.stop();
+
+    // The environment variable names the library when the options do not.
+    qputenv("FIVRS_DHD_LIBRARY", test::forceDimensionStandIn().library.toLocal8Bit());
+    o.forceDimensionLibrary.clear();
+    DeviceMonitor fromEnvironment(o);
+    fromEnvironment.start();
+    qunsetenv("FIVRS_DHD_LIBRARY");
+    QCOMPARE(fromEnvironment.devices().size(), qsizetype(1));
+    QVERIFY(fromEnvironment.devices().at(0)->isConnected());
+    fromEnvironment.stop();
   }
 };
 
