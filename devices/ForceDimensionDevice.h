@@ -6,6 +6,15 @@
 // Error state with what to do. The device frame is DHD's: x towards the user, y right, z up;
 // positions are converted from metres to mm. DHD does not report a maximum force, so it comes from
 // the model's data sheet (the table in ForceDimensionDevice.cpp), conservatively for unknown ones.
+//
+// Tested against the stand-in libdhd.so of tests/devices/standin only. What only a real device
+// exercises: the vendor's libdhd.so under these declarations (and dhdErrnoLocation on SDKs without
+// dhdErrorGetLast); dhdOpen, the system types and the limits table; a device without a wrist
+// (omega.3, delta.3, Falcon), where dhdGetOrientationFrame may fail and the stylus is taken as
+// pointing up (the stand-in always reports a frame); our 1 kHz thread against real USB round
+// trips (no real-time priority is asked for); DHD_ERROR_DEVICE_NOT_READY meaning "not initialised"
+// after power-up, DHD_ERROR_COM / _TIMEOUT on a pulled cable; the omega's force button (forces
+// stay off until it is pressed: not handled); the default mapping's feel and the rendered force.
 #include <memory>
 #include <thread>
 

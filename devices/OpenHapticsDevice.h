@@ -4,6 +4,16 @@
 // scheduler thread (1 kHz) that reads the stylus transform and buttons and renders the newest
 // force. HD errors and a calibration that needs the inkwell stop the loop and put the device in
 // the Error state with what to do. The device frame is HD's: x right, y up, z towards the user, mm.
+//
+// Tested against the stand-in libHD.so of tests/devices/standin only. What only a real Touch
+// exercises: that the vendor's libHD.so resolves under these declarations (HDErrorInfo returned by
+// value, HDSchedulerHandle as unsigned long); hdInitDevice on a configured device and the values it
+// reports (model string, HD_NOMINAL_MAX_FORCE / _STIFFNESS, HD_CALIBRATION_STYLE); the callback on
+// HD's own scheduler thread and its rate; the stylus orientation in HD_CURRENT_TRANSFORM (which
+// stylus axis becomes the drill axis) and the default mapping's feel; which error codes a pulled
+// cable, warm motors or a fault really raise, and what hdCheckCalibration says out of the inkwell;
+// hdUpdateCalibration; reopening (hdDisableDevice, then hdInitDevice and the scheduler again) in one
+// process; the force direction and magnitude as felt.
 #include <memory>
 
 #include "HapticServoDevice.h"
