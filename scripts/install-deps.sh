@@ -11,6 +11,7 @@ PACKAGES=(
   python3 python3-numpy python3-pil python3-h5py
   dcm2niix dcmtk orthanc libqt6sql6-sqlite
   libzmq3-dev cppzmq-dev libmsgpack-cxx-dev python3-zmq python3-msgpack
+  slurmctld slurmd slurm-client munge poppler-utils libfftw3-dev
 )
 if [ "$(id -u)" -ne 0 ]; then SUDO=sudo; else SUDO=; fi
 missing=()
