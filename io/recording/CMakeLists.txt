@@ -15,7 +15,7 @@ add_library(fivrs_io_recording STATIC
   VisionWriter.cpp VisionWriter.h CameraCompression.h ChunkCompressor.cpp ChunkCompressor.h ChunkCodecs.cpp ChunkCodecs.h Lz4Filter.cpp Lz4Filter.h
   CameraQueue.h
   MetadataIo.cpp MetadataIo.h
-  MetadataV3.cpp MetadataV3.h
+  MetadataV3.cpp MetadataV3.h RecordingCamera.h
   RecordingFile.cpp RecordingFile.h
   EventText.cpp EventText.h
   SessionNaming.cpp SessionNaming.h

@@ -11,19 +11,11 @@
 #include <string>
 #include <vector>
 
+#include "RecordingCamera.h"
 #include "RecordingMetadata.h"
 
 namespace fivrs::recording {
 
-// The camera a recording's images are (or would be) taken with: the recording cameras when the
-// session records them (vtk_ext/RecordingCameras: the head camera's projection at their image
-// size), else the main view's camera at FIVRS's image size.
-struct RecordingCameraModel {
-  int width = 640, height = 480;       // FIVRS recorded 640 x 480
-  double verticalViewAngleDeg = 30.0;  // VTK's default view angle, the main view's unless changed
-  double stereoBaselineMm = 0.0;       // distance between the stereo pair's eyes; 0: no pair recorded
-  bool imagesRecorded = false;         // /vision_data holds images taken with this camera
-};
 
 // Row-major pinhole matrix as FIVRS computes it: f = H / (2 tan(fva / 2)) in pixels for both
 // axes (square pixels), principal point at (W / 2, H / 2).

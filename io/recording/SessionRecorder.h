@@ -24,7 +24,7 @@
 
 #include "CameraCompression.h"
 #include "CameraQueue.h"
-#include "MetadataV3.h"
+#include "RecordingCamera.h"
 #include "RecordingMetadata.h"
 #include "StorageLayout.h"
 #include "sim/streams/GazeQueue.h"
