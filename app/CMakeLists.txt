@@ -2,6 +2,7 @@
 add_subdirectory(drilling)
 add_subdirectory(pacs)
 add_subdirectory(editor)
+add_subdirectory(report)
 add_subdirectory(cli)
 
 # The Metrics dock's plots.
@@ -21,7 +22,7 @@ add_library(fivrs_app STATIC
   RecordingsDock.cpp RecordingsDock.h RecordingsDockOpen.cpp
   SessionSupervisor.cpp SessionSupervisor.h SessionDock.cpp SessionDock.h)
 fivrs_module_headers(fivrs_app app)
-target_link_libraries(fivrs_app PUBLIC fivrs_drilling fivrs_io fivrs_model fivrs_widgets fivrs_sim fivrs_sim_metrics fivrs_devices fivrs_io_replay fivrs_pacs_ui fivrs_editor_ui)
+target_link_libraries(fivrs_app PUBLIC fivrs_report fivrs_drilling fivrs_io fivrs_model fivrs_widgets fivrs_sim fivrs_sim_metrics fivrs_devices fivrs_io_replay fivrs_pacs_ui fivrs_editor_ui)
 target_link_libraries(fivrs_app PUBLIC Qt6::Charts)
 target_compile_definitions(fivrs_app PRIVATE
   FIVRS_VERSION="${PROJECT_VERSION}"

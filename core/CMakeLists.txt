@@ -5,5 +5,6 @@ add_library(fivrs_core STATIC
   TissueNameRules.cpp TissueNameRules.h FivrsAnatomyTable.cpp FivrsAnatomyTable.h
   SliceImager.cpp
   SegmentationResampler.cpp SegmentationResampler.h
-  DrilledAnatomy.cpp DrilledAnatomy.h)
+  DrilledAnatomy.cpp DrilledAnatomy.h
+  RemovedVolume.cpp RemovedVolume.h)
 fivrs_module_headers(fivrs_core core)

@@ -19,9 +19,10 @@ add_library(fivrs_cli_commands STATIC
   DrillCommand.cpp DrillCommand.h
   ReplayCommand.cpp ReplayCommand.h
   MetricsCommand.cpp MetricsCommand.h
-  StudyTable.cpp StudyTable.h StudyCommand.cpp StudyCommand.h)
+  StudyTable.cpp StudyTable.h StudyCommand.cpp StudyCommand.h
+  ReportCommand.cpp ReportCommand.h)
 fivrs_module_headers(fivrs_cli_commands app/cli)
-target_link_libraries(fivrs_cli_commands PUBLIC fivrs_cli_light fivrs_engine fivrs_io fivrs_sim fivrs_sim_metrics fivrs_io_replay fivrs_vtk
+target_link_libraries(fivrs_cli_commands PUBLIC fivrs_cli_light fivrs_report fivrs_engine fivrs_io fivrs_sim fivrs_sim_metrics fivrs_io_replay fivrs_vtk
   PRIVATE nlohmann_json::nlohmann_json)
 
 # The static libraries a shared module links must be position-independent: walks the project's

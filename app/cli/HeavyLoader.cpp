@@ -12,7 +12,8 @@
 namespace fivrs::cli {
 
 bool isHeavyCommand(const std::string& command) {
-  return command == "render" || command == "drill" || command == "replay" || command == "metrics" || command == "study";
+  return command == "render" || command == "drill" || command == "replay" || command == "metrics" || command == "study" ||
+         command == "report";
 }
 
 int runHeavyCommand(const std::string& command, const std::vector<std::string>& args) {

@@ -10,6 +10,7 @@
 #include "HeavyCommands.h"
 #include "MetricsCommand.h"
 #include "RenderCommand.h"
+#include "ReportCommand.h"
 #include "ReplayCommand.h"
 #include "StudyCommand.h"
 
@@ -24,6 +25,7 @@ extern "C" __attribute__((visibility("default"))) int fivrs_cli_run_heavy(const 
     if (name == "replay") return runReplay(args);
     if (name == "metrics") return runMetrics(args);
     if (name == "study") return runStudy(args);
+    if (name == "report") return runReport(args);
     return fail("unknown command '" + name + "'; see fivrs-cli --help");
   } catch (const std::bad_alloc&) {
     return fail("out of memory while running '" + name + "'; close other programs or use a smaller data set");

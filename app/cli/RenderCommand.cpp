@@ -8,6 +8,7 @@
 #include <vtkRenderer.h>
 
 #include "CliFail.h"
+#include "app/report/RemovedVolumePictures.h"
 #include "io/DataSource.h"
 #include "io/replay/ReplayCarving.h"
 #include "io/recording/SessionReader.h"
@@ -21,6 +22,9 @@ const char* const kRenderUsage =
     "         [--background gradient|black|grey|white] [--sample-distance MM]\n"
     "         [--crop I0,I1,J0,J1,K0,K1] [--azimuth DEG] [--elevation DEG] [--series UID]\n"
     "         [--carve REC]              (REC: a recording folder or file; its removals are applied first)\n"
+    "  render REC --removed --out FILE.png [--anatomy PATH] [--size WxH] [--azimuth DEG] [--elevation DEG]\n"
+    "                                      the voxels the recording removed, coloured by segment (critical\n"
+    "                                      ones red), over the faint intact anatomy\n"
     "                                      render PATH offscreen like the 3D view (needs an X display)\n";
 
 namespace {
@@ -40,10 +44,11 @@ bool parseNumber(const std::string& s, double* out) {
 }
 
 struct Options {
-  std::string path, out, seriesUid, carve;
+  std::string path, out, seriesUid, carve, anatomy;
+  bool removed = false;  // PATH is a recording: draw its removed volume
   int width = 512, height = 512;
   fivrs::RenderSettings settings;
-  bool modeGiven = false, presetGiven = false;
+  bool modeGiven = false, presetGiven = false, shadowsGiven = false;
   double azimuth = 0.0, elevation = 0.0;
 };
 
@@ -56,7 +61,9 @@ std::string parse(const std::vector<std::string>& args, Options* o) {
       if (i + 1 >= args.size()) return std::nullopt;
       return args[++i];
     };
-    if (a.size() > 2 && a.rfind("--", 0) == 0) {
+    if (a == "--removed") {
+      o->removed = true;
+    } else if (a.size() > 2 && a.rfind("--", 0) == 0) {
       const std::optional<std::string> v = value();
       if (!v) return a + " needs a value; see fivrs-cli --help";
       double number = 0.0;
@@ -80,6 +87,7 @@ std::string parse(const std::vector<std::string>& args, Options* o) {
       } else if (a == "--shadows") {
         if (*v != "on" && *v != "off") return "--shadows takes on or off (got '" + *v + "')";
         s.shadows = *v == "on";
+        o->shadowsGiven = true;
       } else if (a == "--shadow-method") {
         if (!fivrs::parseShadowMethod(*v, &s.shadowMethod)) return "--shadow-method takes map or raymarch (got '" + *v + "')";
       } else if (a == "--mode") {
@@ -115,6 +123,8 @@ std::string parse(const std::vector<std::string>& args, Options* o) {
         o->seriesUid = *v;
       } else if (a == "--carve") {
         o->carve = *v;
+      } else if (a == "--anatomy") {
+        o->anatomy = *v;
       } else {
         return "unknown option '" + a + "' for render; see fivrs-cli --help";
       }
@@ -126,7 +136,25 @@ std::string parse(const std::vector<std::string>& args, Options* o) {
   }
   if (o->path.empty()) return "render needs a PATH; see fivrs-cli --help";
   if (o->out.empty()) return "render needs --out FILE.png";
+  if (o->removed && !o->carve.empty()) return "--removed draws PATH's own removals; it takes no --carve";
+  if (!o->removed && !o->anatomy.empty()) return "--anatomy goes with --removed (the anatomy of the recording PATH)";
   return {};
+}
+
+int renderDataset(std::shared_ptr<const fivrs::Dataset> dataset, const Options& o) {
+  std::string why;
+  if (!fivrs::OffscreenRenderer::displayAvailable(&why)) return fail("render needs OpenGL on X: " + why);
+  fivrs::OffscreenRenderer renderer(o.width, o.height);
+  renderer.setSettings(o.settings);
+  renderer.setDataset(dataset);
+  if (renderer.scene().mode() == fivrs::VolumeScene::Mode::Empty)
+    return fail("'" + o.path + "' has nothing to draw (no segments and no intensity image)");
+  vtkCamera* camera = renderer.renderer()->GetActiveCamera();
+  camera->Azimuth(o.azimuth);
+  camera->Elevation(o.elevation);
+  camera->OrthogonalizeViewUp();
+  if (!renderer.writePng(o.out, &why)) return fail(why);
+  return 0;
 }
 
 }  // namespace
@@ -138,6 +166,12 @@ int runRender(const std::vector<std::string>& args) {
   }
   Options o;
   if (const std::string error = parse(args, &o); !error.empty()) return fail(error);
+  if (o.removed) {
+    o.settings.mode = fivrs::RenderMode::Labels;
+    // The removed voxels lie inside the (faint) intact anatomy, which would shade them all.
+    if (!o.shadowsGiven) o.settings.shadows = false;
+    return renderDataset(fivrs::report::removedVolumeOf(fivrs::recording::readRecording(o.path), o.anatomy), o);
+  }
   fivrs::LoadOptions load;
   load.seriesUid = o.seriesUid;
   const fivrs::LoadResult result = fivrs::loadDataSource(o.path, load);
@@ -160,17 +194,5 @@ int runRender(const std::vector<std::string>& args) {
   }
   // A preset names a CT look: asking for one without a mode means "show the CT".
   if (o.presetGiven && !o.modeGiven) o.settings.mode = fivrs::RenderMode::Dvr;
-  std::string why;
-  if (!fivrs::OffscreenRenderer::displayAvailable(&why)) return fail("render needs OpenGL on X: " + why);
-  fivrs::OffscreenRenderer renderer(o.width, o.height);
-  renderer.setSettings(o.settings);
-  renderer.setDataset(dataset);
-  if (renderer.scene().mode() == fivrs::VolumeScene::Mode::Empty)
-    return fail("'" + o.path + "' has nothing to draw (no segments and no intensity image)");
-  vtkCamera* camera = renderer.renderer()->GetActiveCamera();
-  camera->Azimuth(o.azimuth);
-  camera->Elevation(o.elevation);
-  camera->OrthogonalizeViewUp();
-  if (!renderer.writePng(o.out, &why)) return fail(why);
-  return 0;
+  return renderDataset(dataset, o);
 }

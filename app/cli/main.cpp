@@ -30,6 +30,8 @@ constexpr const char* kUsage =
     "  batch JOBS.json [--executor local|slurm] [--workers N] [--partition P] [--resume]\n"
     "                                      run a list of fivrs-cli jobs locally or on Slurm\n"
     "  edit IN --op OP [--op OP ...] --out OUT.seg.nrrd [--segment NAME] [--segmentation S]  segment editor effects\n"
+    "  report REC [--reference DIR] --out FILE.pdf\n"
+    "                                      a PDF report of the session (metrics, plots, removed volume)\n"
     "  pacs echo|find|get|store --server AET@HOST:PORT ...\n"
     "                                      query and retrieve from a PACS (fivrs-cli pacs --help)\n"
     "PATH: a DICOM file or folder, .nrrd/.nhdr, .seg.nrrd, .nii/.nii.gz, an ADF .yaml,\n"

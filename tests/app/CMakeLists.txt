@@ -37,3 +37,6 @@ fivrs_add_test(test_pacs_panel SOURCES pacs/test_pacs_panel.cpp LIBS fivrs_pacs_
 set_tests_properties(test_pacs_panel PROPERTIES RUN_SERIAL TRUE)
 # The Segment editor dock in the main window on the real CT (Xvfb).
 fivrs_add_test(test_segment_editor_panel SOURCES editor/test_segment_editor_panel.cpp LIBS fivrs_app GUI)
+# The session report and the removed-volume view on real recordings; the PDF read back with
+# poppler-utils (pdftoppm, pdftotext) as a person would look at it. Under Xvfb (the pictures).
+fivrs_add_test(test_session_report SOURCES report/test_session_report.cpp LIBS fivrs_report fivrs_io fivrs_sim GUI)
