@@ -54,6 +54,8 @@ MainWindow::DrillingPanels MainWindow::buildDrilling() {
   });
   connect(drillDevices_->monitor(), &devices::DeviceMonitor::backendChanged, devicesPanel, &DevicesPanel::setBackendText);
   devicesPanel->setBackendText(drillDevices_->monitor()->backendDescription());
+  connect(drillDevices_->monitor(), &devices::DeviceMonitor::hapticStatusChanged, devicesPanel, &DevicesPanel::setHapticStatus);
+  devicesPanel->setHapticStatus(drillDevices_->monitor()->hapticStatus());
 
   auto* dock = new DrillDock(drillSession_, sound_, this);
   connect(dock, &DrillDock::saveRequested, this, &MainWindow::saveDrilledWithDialog);
@@ -131,7 +133,7 @@ bool MainWindow::addRecordingToMetrics(const QString& path, QString* error) {
       out.label = QString::fromStdString(rec.meta.participant + " " + rec.meta.sessionId);
       return out;
     });
-    metrics_->addSession(c.label, c.metrics, c.input);
+    metrics_->addSession(c.label, c.metrics, c.input, path);
     return true;
   } catch (const std::exception& e) {
     if (error) *error = QString::fromUtf8(e.what());

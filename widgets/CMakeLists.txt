@@ -9,6 +9,8 @@ add_library(fivrs_widgets STATIC
   WindowLevelBar.cpp
   RenderingPanel.cpp
   DevicesPanel.cpp DevicesPanel.h
+  HapticWorkspaceBox.cpp HapticWorkspaceBox.h
+  FrameMirror.cpp FrameMirror.h
   Bind.h)
 fivrs_module_headers(fivrs_widgets widgets)
 target_link_libraries(fivrs_widgets PUBLIC fivrs_core fivrs_model fivrs_render fivrs_vtk fivrs_devices Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets)

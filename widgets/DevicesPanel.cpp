@@ -7,6 +7,7 @@
 #include <QTableView>
 #include <QVBoxLayout>
 
+#include "HapticWorkspaceBox.h"
 #include "devices/DevicesModel.h"
 #include "devices/InputMixer.h"
 
@@ -30,6 +31,12 @@ DevicesPanel::DevicesPanel(devices::DevicesModel* model, devices::InputMixer* mi
   table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   table_->horizontalHeader()->setStretchLastSection(true);
   layout->addWidget(table_, 1);
+  haptic_ = new QLabel(this);
+  haptic_->setObjectName("devices-haptic-status");
+  haptic_->setWordWrap(true);
+  layout->addWidget(haptic_);
+  workspace_ = new HapticWorkspaceBox(model, mixer, this);
+  layout->addWidget(workspace_);
 
   auto* row = new QHBoxLayout;
   drillButton_ = new QPushButton(tr("Drill on"), this);
@@ -50,6 +57,8 @@ DevicesPanel::DevicesPanel(devices::DevicesModel* model, devices::InputMixer* mi
 }
 
 void DevicesPanel::setBackendText(const QString& text) { backend_->setText(text); }
+
+void DevicesPanel::setHapticStatus(const QStringList& lines) { haptic_->setText(lines.join(QLatin1Char('\n'))); }
 
 void DevicesPanel::refreshDrillState() {
   if (!mixer_) {

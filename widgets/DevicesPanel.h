@@ -1,7 +1,7 @@
 #pragma once
 // The Devices dock: every input device with its status, the drill's safety status line (which
-// says when a pedal or haptic device went away), and a drill toggle button for machines
-// without a pedal. A thin view on devices::DevicesModel and devices::InputMixer.
+// says when a pedal or haptic device went away), the haptic device's workspace, and a drill
+// toggle button for machines without a pedal. A thin view on devices::DevicesModel and devices::InputMixer.
 #include <QWidget>
 
 class QLabel;
@@ -15,6 +15,8 @@ class InputMixer;
 
 namespace fivrs {
 
+class HapticWorkspaceBox;
+
 class DevicesPanel : public QWidget {
   Q_OBJECT
  public:
@@ -23,10 +25,14 @@ class DevicesPanel : public QWidget {
 
   // "libusb hotplug" / "polling every 1 s (...)", from DeviceMonitor::backendChanged.
   void setBackendText(const QString& text);
+  // One line per haptic back-end (DeviceMonitor::hapticStatusChanged): its device, or why none.
+  void setHapticStatus(const QStringList& lines);
+  QLabel* hapticStatusLabel() const { return haptic_; }
 
   QTableView* table() const { return table_; }
   QLabel* statusLabel() const { return status_; }
   QPushButton* drillButton() const { return drillButton_; }
+  HapticWorkspaceBox* hapticWorkspace() const { return workspace_; }
 
  private:
   void refreshDrillState();
@@ -35,7 +41,9 @@ class DevicesPanel : public QWidget {
   QTableView* table_;
   QLabel* status_;
   QLabel* backend_;
+  QLabel* haptic_;
   QPushButton* drillButton_;
+  HapticWorkspaceBox* workspace_;
 };
 
 }  // namespace fivrs
