@@ -104,7 +104,7 @@ void HapticServoDevice::markDisconnected(const QString& reason) {
 QString HapticServoDevice::detail() const {
   const Pose& p = input().pose;
   return tr("%1 N max, stylus at (%2, %3, %4) mm")
-      .arg(maxForceN_, 0, 'f', 1)
+      .arg(maxForceN(), 0, 'f', 1)
       .arg(p.position[0], 0, 'f', 1)
       .arg(p.position[1], 0, 'f', 1)
       .arg(p.position[2], 0, 'f', 1);
@@ -124,7 +124,7 @@ Vec3 HapticServoDevice::servoForce() {
   const auto age = std::chrono::steady_clock::now().time_since_epoch() - std::chrono::steady_clock::duration(c.time);
   if (age > std::chrono::milliseconds(kStaleForceMs)) return {0, 0, 0};
   // Clamped again here: the limit is the device's, whoever commanded the force.
-  return clampForce(c.force, maxForceN_);
+  return clampForce(c.force, maxForceN());
 }
 
 void HapticServoDevice::reportFault(HapticFault fault, const QString& vendorDetail) {

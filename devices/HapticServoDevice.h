@@ -32,8 +32,8 @@ class HapticServoDevice : public HapticDevice {
  public:
   static constexpr int kStaleForceMs = 100;
 
-  double maxForceN() const override { return maxForceN_; }
-  double maxStiffnessNPerMm() const override { return maxStiffness_; }
+  double maxForceN() const override { return maxForceN_.load(std::memory_order_relaxed); }
+  double maxStiffnessNPerMm() const override { return maxStiffness_.load(std::memory_order_relaxed); }
   QString detail() const override;
 
   void poll() override;
@@ -86,8 +86,9 @@ class HapticServoDevice : public HapticDevice {
 
   void resetExchange();
 
-  double maxForceN_ = 0.0;
-  double maxStiffness_ = 0.0;
+  // Set on the GUI thread at every open, read by the haptic and servo threads.
+  std::atomic<double> maxForceN_{0.0};
+  std::atomic<double> maxStiffness_{0.0};
   uint32_t clutchMask_ = 1;
   uint32_t buttons_ = 0;
   int stallTimeoutMs_ = 500;
