@@ -9,9 +9,10 @@ add_library(fivrs_cli_light STATIC
   DataCommands.cpp DataCommands.h
   PacsCommand.cpp PacsCommand.h
   EditCommand.cpp EditCommand.h
-  BatchCommand.cpp BatchCommand.h)
+  BatchCommand.cpp BatchCommand.h
+  AutosegCommand.cpp AutosegCommand.h)
 fivrs_module_headers(fivrs_cli_light app/cli)
-target_link_libraries(fivrs_cli_light PUBLIC fivrs_batch fivrs_editor fivrs_io fivrs_io_pacs PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(fivrs_cli_light PUBLIC fivrs_batch fivrs_editor fivrs_autoseg fivrs_io fivrs_io_pacs PRIVATE nlohmann_json::nlohmann_json)
 
 # Every command, for the tests that run them in-process.
 add_library(fivrs_cli_commands STATIC

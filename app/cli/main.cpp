@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "AutosegCommand.h"
 #include "BatchCommand.h"
 #include "CliFail.h"
 #include "DataCommands.h"
@@ -29,9 +30,11 @@ constexpr const char* kUsage =
     "                                      one row per recorded session under DIR, every metric a column\n"
     "  batch JOBS.json [--executor local|slurm] [--workers N] [--partition P] [--resume]\n"
     "                                      run a list of fivrs-cli jobs locally or on Slurm\n"
-    "  edit IN --op OP [--op OP ...] --out OUT.seg.nrrd [--segment NAME] [--segmentation S]  segment editor effects\n"
     "  report REC [--reference DIR] --out FILE.pdf\n"
     "                                      a PDF report of the session (metrics, plots, removed volume)\n"
+    "  edit IN --op OP [--op OP ...] --out OUT.seg.nrrd [--segment NAME] [--segmentation S]  segment editor effects\n"
+    "  autoseg TARGET --atlas PATH [--atlas PATH ...] [--side left|right] --out OUT.seg.nrrd [--json]\n"
+    "                                      multi-atlas segmentation of a CT\n"
     "  pacs echo|find|get|store --server AET@HOST:PORT ...\n"
     "                                      query and retrieve from a PACS (fivrs-cli pacs --help)\n"
     "PATH: a DICOM file or folder, .nrrd/.nhdr, .seg.nrrd, .nii/.nii.gz, an ADF .yaml,\n"
@@ -58,6 +61,7 @@ int main(int argc, char** argv) {
     if (command == "edit") return runEdit(args);
     if (command == "pacs") return runPacs(args);
     if (command == "batch") return runBatch(args);
+    if (command == "autoseg") return runAutoseg(args);
     return fail("unknown command '" + command + "'; see fivrs-cli --help");
   } catch (const std::bad_alloc&) {
     return fail("out of memory while running '" + command + "'; close other programs or use a smaller data set");
