@@ -4,6 +4,8 @@ fivrs_add_test(test_drill_sound_player SOURCES test_drill_sound_player.cpp LIBS 
 fivrs_add_test(test_drill_session SOURCES test_drill_session.cpp LIBS fivrs_app GUI)
 # fivrs-cli drill / replay / render --carve, in-process (the CLI's command library).
 fivrs_add_test(test_cli_drill SOURCES test_cli_drill.cpp LIBS fivrs_cli_commands nlohmann_json::nlohmann_json GUI)
+# fivrs-cli study over three recorded sessions, in-process.
+fivrs_add_test(test_cli_study SOURCES test_cli_study.cpp LIBS fivrs_cli_commands nlohmann_json::nlohmann_json)
 fivrs_add_test(test_metrics_dock SOURCES test_metrics_dock.cpp LIBS fivrs_app GUI)
 fivrs_add_test(test_run_responsively SOURCES test_run_responsively.cpp LIBS fivrs_app GUI)
 # Replay: the incremental carving against removedMaskAt, headless; the Recordings dock under Xvfb.
