@@ -2,6 +2,9 @@ fivrs_add_test(test_main_window SOURCES test_main_window.cpp LIBS fivrs_app GUI)
 fivrs_add_test(test_dicom_browser SOURCES test_dicom_browser.cpp LIBS fivrs_app GUI)
 fivrs_add_test(test_drill_sound_player SOURCES test_drill_sound_player.cpp LIBS fivrs_app)
 fivrs_add_test(test_drill_session SOURCES test_drill_session.cpp LIBS fivrs_app GUI)
+# A session with an OpenHaptics device, through the stand-in libHD.so of tests/devices.
+fivrs_add_test(test_drill_session_haptic SOURCES test_drill_session_haptic.cpp LIBS fivrs_drilling fivrs_standin_hd)
+target_compile_definitions(test_drill_session_haptic PRIVATE FIVRS_STANDIN_HD="$<TARGET_FILE:fivrs_standin_hd>")
 # fivrs-cli drill / replay / render --carve, in-process (the CLI's command library).
 fivrs_add_test(test_cli_drill SOURCES test_cli_drill.cpp LIBS fivrs_cli_commands nlohmann_json::nlohmann_json GUI)
 # fivrs-cli study over three recorded sessions, in-process.
@@ -25,6 +28,18 @@ fivrs_add_test(test_session_eyetracking SOURCES session/test_session_eyetracking
 target_compile_definitions(test_session_eyetracking PRIVATE FIVRS_SESSION_BIN="$<TARGET_FILE:fivrs-session>"
   FIVRS_PUPIL_STANDIN="${FIVRS_SOURCE_DIR}/tests/plugins/pupil_standin.py")
 add_dependencies(test_session_eyetracking fivrs-session)
+# Pupil's HMD calibration from the session, against the stand-in that checks it (~80 s).
+fivrs_add_test(test_session_pupil_calibration SOURCES session/test_session_pupil_calibration.cpp LIBS fivrs_io_recording GUI)
+target_compile_definitions(test_session_pupil_calibration PRIVATE FIVRS_SESSION_BIN="$<TARGET_FILE:fivrs-session>"
+  FIVRS_PUPIL_STANDIN="${FIVRS_SOURCE_DIR}/tests/plugins/pupil_standin.py")
+add_dependencies(test_session_pupil_calibration fivrs-session)
+set_tests_properties(test_session_pupil_calibration PROPERTIES RUN_SERIAL TRUE TIMEOUT 400)
+# The drill sound: the source sample by sample (no audio device), mute through the dock and the protocol.
+fivrs_add_test(test_drill_sound_source SOURCES test_drill_sound_source.cpp LIBS fivrs_drilling)
+fivrs_add_test(test_session_sound SOURCES session/test_session_sound.cpp LIBS fivrs_app GUI)
+target_compile_definitions(test_session_sound PRIVATE FIVRS_SESSION_BIN="$<TARGET_FILE:fivrs-session>")
+add_dependencies(test_session_sound fivrs-session)
+set_tests_properties(test_session_sound PROPERTIES RUN_SERIAL TRUE)
 fivrs_add_test(test_session_outputs SOURCES session/test_session_outputs.cpp LIBS fivrs_app GUI)
 target_compile_definitions(test_session_outputs PRIVATE FIVRS_SESSION_BIN="$<TARGET_FILE:fivrs-session>")
 add_dependencies(test_session_outputs fivrs-session)
@@ -42,3 +57,10 @@ fivrs_add_test(test_segment_editor_panel SOURCES editor/test_segment_editor_pane
 # The session report and the removed-volume view on real recordings; the PDF read back with
 # poppler-utils (pdftoppm, pdftotext) as a person would look at it. Under Xvfb (the pictures).
 fivrs_add_test(test_session_report SOURCES report/test_session_report.cpp LIBS fivrs_report fivrs_io fivrs_sim GUI)
+# The instructor's mirror, message and pause: the shared-memory transport headless; the Session
+# dock's panel on a supervised fivrs-session under Xvfb.
+fivrs_add_test(test_mirror_frame SOURCES session/test_mirror_frame.cpp LIBS fivrs_session_control)
+fivrs_add_test(test_session_instructor SOURCES session/test_session_instructor.cpp LIBS fivrs_app GUI)
+target_compile_definitions(test_session_instructor PRIVATE FIVRS_SESSION_BIN="$<TARGET_FILE:fivrs-session>")
+add_dependencies(test_session_instructor fivrs-session)
+set_tests_properties(test_session_instructor PROPERTIES RUN_SERIAL TRUE)
