@@ -94,6 +94,9 @@ SessionDock::SessionDock(Document* document, SessionSupervisor* supervisor, QWid
   eyeTracker_ = new QLineEdit;
   eyeTracker_->setPlaceholderText(tr("none, or pupil://127.0.0.1:50020"));
   form->addRow(tr("Eye tracker"), eyeTracker_);
+  mute_ = new QCheckBox(tr("Mute drill sound"));
+  mute_->setToolTip(tr("The drill sound and the critical-structure cue in the session (also while it runs)"));
+  form->addRow(mute_);
 
   start_ = new QPushButton(tr("Start session"));
   stop_ = new QPushButton(tr("Stop"));
@@ -141,6 +144,9 @@ SessionDock::SessionDock(Document* document, SessionSupervisor* supervisor, QWid
     supervisor_->sendCommand(session::command::kBurr, {{"burr_mm", b[0].toDouble()}, {"burr_type", b[1]}});
   });
   connect(calibrate_, &QPushButton::clicked, this, [this] { supervisor_->sendCommand(session::command::kCalibrate); });
+  connect(mute_, &QCheckBox::toggled, this, [this](bool on) {
+    if (supervisor_->running()) supervisor_->sendCommand(session::command::kMute, {{"on", on}});
+  });
   connect(recordToggle_, &QPushButton::clicked, this, [this] {
     if (supervisor_->status().recording) supervisor_->sendCommand(session::command::kStopRecording);
     else supervisor_->sendCommand(session::command::kStartRecording,
@@ -241,6 +247,10 @@ void SessionDock::onStart() {
 
 void SessionDock::onStateChanged() {
   const bool running = supervisor_->running();
+  // A session starts with its sound on: a muted dock mutes it once it is connected (Running).
+  const bool connected = supervisor_->state() == SessionSupervisor::State::Running;
+  if (connected && !wasConnected_ && mute_->isChecked()) supervisor_->sendCommand(session::command::kMute, {{"on", true}});
+  wasConnected_ = connected;
   state_->setText(SessionSupervisor::stateText(supervisor_->state()));
   const bool bad = supervisor_->state() == SessionSupervisor::State::Crashed ||
                    supervisor_->state() == SessionSupervisor::State::Hung ||

@@ -41,6 +41,7 @@ class SessionDock : public QWidget {
   QLineEdit* recordFolder() const { return folder_; }
   QComboBox* output() const { return output_; }
   QCheckBox* recordCameras() const { return cameras_; }
+  QCheckBox* muteSound() const { return mute_; }
   QComboBox* cameraCompression() const { return cameraCompression_; }
   QComboBox* burr() const { return startBurr_; }
 
@@ -64,6 +65,8 @@ class SessionDock : public QWidget {
   QComboBox* profile_;
   QCheckBox* record_;
   QCheckBox* cameras_;
+  QCheckBox* mute_;
+  bool wasConnected_ = false;  // the session was in State::Running at the last state change
   QComboBox* cameraCompression_;
   QLineEdit* folder_;
   QLineEdit* eyeTracker_;

@@ -6,6 +6,7 @@ add_library(fivrs_drilling STATIC
   DrillSession.cpp DrillSession.h
   DrillDevices.cpp DrillDevices.h
   DrillSoundPlayer.cpp DrillSoundPlayer.h
+  DrillSoundSource.cpp DrillSoundSource.h
   CameraFrame.cpp CameraFrame.h)
 fivrs_module_headers(fivrs_drilling app/drilling)
 target_link_libraries(fivrs_drilling PUBLIC fivrs_engine fivrs_model fivrs_widgets fivrs_devices fivrs_vtk Qt6::Multimedia)

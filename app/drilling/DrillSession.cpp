@@ -202,6 +202,13 @@ void DrillSession::setBurr(const sim::Burr& burr) {
 void DrillSession::setParameters(const sim::DrillParameters& parameters) {
   params_ = parameters;
   if (active()) engine_->setParameters(parameters);
+  // FIVRS eq. 1's F_max: the most force this drill renders (the connected device's maximum).
+  if (sound_) sound_->setMaxForce(params_.maxForceN);
+}
+
+void DrillSession::setSound(DrillSoundPlayer* sound) {
+  sound_ = sound;
+  if (sound_) sound_->setMaxForce(params_.maxForceN);
 }
 
 void DrillSession::undoStroke() {

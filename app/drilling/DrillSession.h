@@ -55,7 +55,8 @@ class DrillSession : public QObject {
 
   // The devices' mixer writes the input the haptic thread reads (owned by the session).
   devices::InputMixer* mixer() const { return mixer_; }
-  void setSound(DrillSoundPlayer* sound) { sound_ = sound; }
+  // The drill sound follows this session (running, force, warnings; F_max = maxForceN).
+  void setSound(DrillSoundPlayer* sound);
   // The haptic device that renders the force (null: none). The haptic thread sends it every
   // tick's force; its limits cap the simulation's force and stiffness.
   void setHapticDevice(devices::HapticDevice* device);

@@ -6,78 +6,14 @@
 #include <QIODevice>
 #include <QMediaDevices>
 #include <algorithm>
-#include <atomic>
-#include <cstring>
-#include <iterator>
+
+#include "DrillSoundSource.h"
 
 namespace fivrs {
 
 namespace detail {
 
-// Written by any thread, read by the audio thread once per block.
-struct DrillSoundControls {
-  std::atomic<bool> running{false};
-  std::atomic<bool> muted{false};
-  std::atomic<double> forceN{0.0};
-  std::atomic<double> maxForceN{0.0};  // 0: keep the params' F_max
-  std::atomic<unsigned> cueRequests{0};  // a counter, so no request is lost between blocks
-  std::atomic<qint64> framesRendered{0};  // written by the audio thread only
-};
-// A lock would let the GUI or the haptic thread stall the audio callback.
-static_assert(std::atomic<double>::is_always_lock_free && std::atomic<unsigned>::is_always_lock_free);
-
 namespace {
-
-// The endless PCM stream the sink pulls: the synth, fed from the controls.
-class DrillSoundSource : public QIODevice {
- public:
-  DrillSoundSource(std::shared_ptr<DrillSoundControls> controls, const sim::DrillSoundParams& params,
-                   int channels, QObject* parent)
-      : QIODevice(parent), controls_(std::move(controls)), synth_(params), channels_(channels) {}
-
-  bool isSequential() const override { return true; }
-  // Always more to come: some backends only read what is announced here.
-  qint64 bytesAvailable() const override { return (1 << 16) + QIODevice::bytesAvailable(); }
-
- protected:
-  qint64 readData(char* data, qint64 maxlen) override {
-    pullControls();
-    const qint64 frameBytes = qint64(sizeof(int16_t)) * channels_;
-    qint64 framesLeft = maxlen / frameBytes;
-    const qint64 total = framesLeft * frameBytes;
-    // A fixed stack buffer: `data` need not be aligned for int16_t, and no allocation here.
-    int16_t chunk[1024];
-    const qint64 chunkFrames = qint64(std::size(chunk)) / channels_;
-    while (framesLeft > 0) {
-      const int n = int(std::min(framesLeft, chunkFrames));
-      synth_.render(chunk, n, channels_);
-      std::memcpy(data, chunk, size_t(n) * size_t(frameBytes));
-      data += n * frameBytes;
-      framesLeft -= n;
-    }
-    controls_->framesRendered.fetch_add(total / frameBytes, std::memory_order_relaxed);
-    return total;
-  }
-  qint64 writeData(const char*, qint64) override { return -1; }
-
- private:
-  void pullControls() {
-    synth_.setRunning(controls_->running.load(std::memory_order_relaxed));
-    synth_.setMuted(controls_->muted.load(std::memory_order_relaxed));
-    synth_.setCuttingForce(controls_->forceN.load(std::memory_order_relaxed));
-    synth_.setMaxForce(controls_->maxForceN.load(std::memory_order_relaxed));
-    const unsigned cues = controls_->cueRequests.load(std::memory_order_relaxed);
-    if (cues != cuesSeen_) {
-      cuesSeen_ = cues;
-      synth_.playWarningCue();
-    }
-  }
-
-  std::shared_ptr<DrillSoundControls> controls_;
-  sim::DrillSoundSynth synth_;
-  int channels_;
-  unsigned cuesSeen_ = 0;
-};
 
 QString errorText(QAudio::Error error) {
   switch (error) {
@@ -157,7 +93,7 @@ class DrillSoundWorker : public QObject {
 }  // namespace detail
 
 DrillSoundPlayer::DrillSoundPlayer(const sim::DrillSoundParams& params, QObject* parent)
-    : QObject(parent), controls_(std::make_shared<detail::DrillSoundControls>()) {
+    : QObject(parent), controls_(std::make_shared<DrillSoundControls>()) {
   thread_.setObjectName(QStringLiteral("fivrs-audio"));
   const QAudioDevice device = QMediaDevices::defaultAudioOutput();
   if (device.isNull()) {
@@ -197,6 +133,8 @@ double DrillSoundPlayer::cuttingForce() const { return controls_->forceN.load(st
 void DrillSoundPlayer::setMaxForce(double newtons) {
   if (newtons > 0) controls_->maxForceN.store(newtons, std::memory_order_relaxed);
 }
+
+double DrillSoundPlayer::maxForce() const { return controls_->maxForceN.load(std::memory_order_relaxed); }
 
 void DrillSoundPlayer::setMuted(bool muted) { controls_->muted.store(muted, std::memory_order_relaxed); }
 bool DrillSoundPlayer::muted() const { return controls_->muted.load(std::memory_order_relaxed); }

@@ -16,9 +16,7 @@
 
 namespace fivrs {
 
-namespace detail {
-struct DrillSoundControls;
-}
+struct DrillSoundControls;  // DrillSoundSource.h
 
 class DrillSoundPlayer : public QObject {
   Q_OBJECT
@@ -36,6 +34,7 @@ class DrillSoundPlayer : public QObject {
   double cuttingForce() const;
   // F_max of eq. 1: the connected device's maximum force.
   void setMaxForce(double newtons);
+  double maxForce() const;  // 0 until set: the synth's default F_max
   // Fades the drill sound and the warning cue out / back in.
   void setMuted(bool muted);
   bool muted() const;
@@ -57,7 +56,7 @@ class DrillSoundPlayer : public QObject {
  private:
   void fail(const QString& reason);
 
-  std::shared_ptr<detail::DrillSoundControls> controls_;
+  std::shared_ptr<DrillSoundControls> controls_;
   QThread thread_;
   bool available_ = false;
   QString reason_;

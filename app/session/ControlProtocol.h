@@ -8,7 +8,7 @@
 //                 recording_bytes, recording_files, warning, status, eye_tracker {state,
 //                 message, gaze_samples, calibrating, tracker_calibration (none, running,
 //                 computing, succeeded, failed), calibration_message (when failed),
-//                 validation_deg}}                                   every 250 ms
+//                 validation_deg}, sound {available, muted, reason}}  every 250 ms
 //     reply      {id, ok, message}                              to every command
 //     log        {text}                                         what the session's log says
 //     bye        {files}                                        the session ends cleanly
@@ -17,7 +17,7 @@
 //     error      {message}                  and the connection is closed
 //     command    {id, command, ...}         command = start_recording {folder, participant},
 //                                           stop_recording, reset, undo, burr {burr_mm,
-//                                           burr_type}, calibrate, stop
+//                                           burr_type}, calibrate, mute {on}, stop
 //
 // Heartbeats come from the session's GUI thread, so a hung render loop is as silent as a crash.
 // The protocol version changes when a message's meaning changes; new optional fields do not.
@@ -44,6 +44,7 @@ inline constexpr const char* kUndo = "undo";
 inline constexpr const char* kBurr = "burr";
 inline constexpr const char* kStop = "stop";
 inline constexpr const char* kCalibrate = "calibrate";  // the eye tracker's calibration sequence
+inline constexpr const char* kMute = "mute";  // {on: bool}: the drill sound and warning cue
 }  // namespace command
 
 // One message as a line (compact JSON + '\n').

@@ -14,6 +14,7 @@
 #include "app/drilling/CameraFrame.h"
 #include "app/drilling/DrillDevices.h"
 #include "app/drilling/DrillSession.h"
+#include "app/drilling/DrillSoundPlayer.h"
 #include "ControlChannel.h"
 #include "EyeTrackingSession.h"
 #include "SessionHud.h"
@@ -133,6 +134,13 @@ bool ImmersiveSession::startDrilling(QString* error) {
     drill_ = new DrillSession(document_.get(), this);
     drill_->mixer()->setBurrSizes(options_.burrSizesMm);
     devices_ = new DrillDevices(drill_, output_->view()->bridge(), this);
+    sound_ = new DrillSoundPlayer({}, this);
+    drill_->setSound(sound_);
+    log(sound_->available() ? tr("Drill sound on %1").arg(sound_->deviceName())
+                            : tr("No drill sound: %1 (the session runs without it)").arg(sound_->unavailableReason()));
+    connect(sound_, &DrillSoundPlayer::availabilityChanged, this, [this](bool, const QString& why) {
+      log(tr("Drill sound stopped: %1 (the session goes on)").arg(why));
+    });
     connect(devices_, &DrillDevices::deviceConnected, this,
             [this](devices::InputDevice* d) { log(tr("Device connected: %1").arg(d->displayName())); });
     connect(drill_, &DrillSession::stateUpdated, this, &ImmersiveSession::onState);
@@ -251,6 +259,11 @@ void ImmersiveSession::handleCommand(const QJsonObject& c) {
   if (command == command::kStop) {
     reply(true, tr("Ending the session."));
     QTimer::singleShot(0, this, [this] { finish(0); });
+  } else if (command == command::kMute) {
+    const bool on = c.value("on").toBool(true);
+    sound_->setMuted(on);
+    const QString state = on ? tr("Drill sound muted.") : tr("Drill sound on.");
+    reply(true, sound_->available() ? state : state + " " + tr("(No audio output here: %1.)").arg(sound_->unavailableReason()));
   } else if (command == command::kReset) {
     drill_->resetAnatomy();
     reply(true, tr("Anatomy reset."));
@@ -313,6 +326,9 @@ void ImmersiveSession::sendHeartbeat() {
                   {"recording_files", files},
                   {"warning", drill_->warningText()},
                   {"status", status_},
+                  {"sound", QJsonObject{{"available", sound_ && sound_->available()},
+                                        {"muted", sound_ && sound_->muted()},
+                                        {"reason", sound_ ? sound_->unavailableReason() : QString()}}},
                   {"eye_tracker", eyeTrackerJson()}});
 }
 

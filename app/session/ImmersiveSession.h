@@ -18,6 +18,7 @@ namespace fivrs { class RecordingCameras; }
 namespace fivrs {
 class Document;
 class DrillDevices;
+class DrillSoundPlayer;
 class DrillSession;
 class View3DWidget;
 }  // namespace fivrs
@@ -78,6 +79,9 @@ class ImmersiveSession : public QObject {
   QTimer cameraTimer_;
   DrillSession* drill_ = nullptr;
   DrillDevices* devices_ = nullptr;
+  // The drill sound and the critical-structure cue (optional equipment: silent without an
+  // audio output; the session runs the same).
+  DrillSoundPlayer* sound_ = nullptr;
   ControlChannel* control_ = nullptr;
   bool welcomed_ = false;
   QTimer frameTimer_, heartbeatTimer_, durationTimer_;

@@ -80,6 +80,46 @@ class TestCalibration : public QObject {
     QVERIFY(r.maxErrorDeg >= r.meanErrorDeg);
   }
 
+  // The calibration pass: each target's reference window is its settled time, and confident
+  // pupil samples in it (not in the saccade, not blinks) say whether the eyes were seen there.
+  void referenceWindowsAndConfidentPupils() {
+    CalibrationSequence c;
+    c.start(10.0, 60.0, 1.0);
+    double from = 0, to = 0;
+    c.referenceWindow(3, &from, &to);
+    QCOMPARE(from, 10.0 + 5.0 + 3 * 2.0 + 0.5);
+    QCOMPARE(to, 10.0 + 5.0 + 4 * 2.0);
+    fivrs::sim::PupilSample p;
+    p.confidence = 0.9;
+    for (int i = 0; i < 9; ++i) {
+      c.referenceWindow(i, &from, &to);
+      const int n = i < 6 ? 40 : 10;  // the last three targets: eyes barely seen
+      for (int k = 0; k < n; ++k) {
+        p.time = from + k * (to - from) / n;
+        c.addPupil(p);
+      }
+      p.time = from - 0.2;  // during the saccade: not counted
+      c.addPupil(p);
+    }
+    p.confidence = 0.2;  // a blink: not counted
+    c.referenceWindow(0, &from, &to);
+    p.time = from + 0.1;
+    c.addPupil(p);
+    QCOMPARE(c.confidentPupilSamples(0), 40);
+    QCOMPARE(c.confidentPupilSamples(8), 10);
+    QCOMPARE(c.targetsWithConfidentPupils(30), 6);
+    QCOMPARE(c.targetsWithConfidentPupils(10), 9);
+    // A shorter countdown (the validation right after a calibration) moves every window.
+    c.start(100.0, 60.0, 1.0, 2.0);
+    c.referenceWindow(0, &from, &to);
+    QCOMPARE(from, 102.5);
+    QCOMPARE(c.targetsWithConfidentPupils(1), 0);
+    c.advance(102.1);
+    QCOMPARE(c.phase(), CalibrationSequence::Phase::Target);
+    c.cancel();
+    QCOMPARE(c.phase(), CalibrationSequence::Phase::Idle);
+  }
+
   void targetsWithoutGazeAreNotMeasured() {
     CalibrationSequence c;
     c.start(0.0, 60.0, 1.5);
