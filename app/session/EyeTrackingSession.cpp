@@ -122,7 +122,7 @@ void EyeTrackingSession::sendReferences(int target) {
   // (hmd-eyes sends one per rendered frame; a slow frame rate must not starve Pupil's fit).
   double from = 0, to = 0;
   calibration_.referenceWindow(target, &from, &to);
-  const CalibrationSequence::Target& p = CalibrationSequence::targets(calibration_.options().extent)[std::size_t(target)];
+  const CalibrationSequence::Target p = CalibrationSequence::targets(calibration_.options().extent)[std::size_t(target)];
   const double depth = targetDepth(), tanV = calibration_.tanHalfVertical(), tanH = tanV * calibration_.aspect();
   std::vector<eyetracking::CalibrationReference> refs;
   const int count = int(std::floor((to - from) * 60 + 1e-6));
