@@ -46,6 +46,11 @@ fivrs_add_test(test_recording_v3
   SOURCES test_recording_v3.cpp SyntheticSession.h SyntheticSession.cpp
   LIBS fivrs_io_recording)
 
+# The v3 ground truth end to end: recorded depth reprojected through the recorded intrinsics,
+# extrinsic and camera pose lands on the recorded segmentation (the recording cameras, Xvfb).
+fivrs_add_test(test_recording_reprojection SOURCES test_recording_reprojection.cpp
+  LIBS fivrs_io_recording fivrs_vtk GUI)
+
 # critical_distance: a row per drill state across batch files, read back by the session reader.
 fivrs_add_test(test_critical_distance_recording
   SOURCES test_critical_distance_recording.cpp SyntheticSession.h SyntheticSession.cpp
