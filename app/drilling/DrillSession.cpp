@@ -154,6 +154,7 @@ bool DrillSession::startRecorder() {
   ro.cameraWidth = cameraWidth_;
   ro.cameraHeight = cameraHeight_;
   ro.cameraCompression = cameraCompression_;
+  ro.camera = cameraModel_;
   // Called on the recorder thread: hand the message to the GUI thread.
   ro.onError = [this](const std::string& e) {
     const QString message = tr("Recording stopped: %1 (drilling goes on)").arg(QString::fromStdString(e));

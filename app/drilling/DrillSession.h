@@ -16,6 +16,7 @@
 #include "core/CameraFrame.h"
 #include "core/Dataset.h"
 #include "io/recording/CameraCompression.h"
+#include "io/recording/RecordingCamera.h"
 #include "sim/streams/DrillInput.h"
 #include "sim/DrillParameters.h"
 #include "sim/streams/LatestValue.h"
@@ -72,6 +73,9 @@ class DrillSession : public QObject {
                         recording::CameraCompression compression = recording::kDefaultCameraCompression) {
     cameraWidth_ = width, cameraHeight_ = height, cameraCompression_ = compression;
   }
+  // The camera the next recordings' /metadata_v3 describes (view angle, stereo base); takes
+  // effect at start().
+  void setRecordingCamera(const recording::RecordingCameraModel& camera) { cameraModel_ = camera; }
   // Hands a camera frame to the recording (dropped, and counted by it, when not recording).
   void recordCameraFrame(CameraFrame frame);
   // The view (head) camera's pose at a displayed frame, session clock: the recording's camera_pose.
@@ -143,6 +147,7 @@ class DrillSession : public QObject {
   bool recordGaze_ = false;
   int cameraWidth_ = 0, cameraHeight_ = 0;
   recording::CameraCompression cameraCompression_ = recording::kDefaultCameraCompression;
+  recording::RecordingCameraModel cameraModel_;
   std::shared_ptr<std::atomic<int64_t>> clockOrigin_ = std::make_shared<std::atomic<int64_t>>(-1);
   void closeRecorder();
   sim::LatestValue<sim::DrillInput> input_;

@@ -152,10 +152,18 @@ bool ImmersiveSession::startDrilling(QString* error) {
   }
   drill_->setRecording(options_.recordFolder, options_.participant);
   drill_->setRecordGaze(!options_.eyeTracker.isEmpty());
+  // /metadata_v3's camera: the head camera's view angle (the recording cameras render with its
+  // projection), and the stereo base when the recording cameras' pair is recorded.
+  const RecordingCameraOptions cameras;
+  recording::RecordingCameraModel model;
+  double fov = model.verticalViewAngleDeg, aspect = 1;
+  output_->viewFrustum(&fov, &aspect);
+  model.verticalViewAngleDeg = fov;
   if (options_.camerasHz > 0) {
-    const RecordingCameraOptions cameras;
     drill_->setRecordCameras(cameras.width, cameras.height, options_.cameraCompression);
+    model.stereoBaselineMm = cameras.stereo ? cameras.baselineMm : 0.0;
   }
+  drill_->setRecordingCamera(model);
   QString why;
   if (!drill_->start(&why)) {
     if (error) *error = why;
