@@ -20,7 +20,8 @@ add_library(fivrs_app STATIC
   MetricsDock.cpp MetricsDock.h MetricsCharts.cpp MetricsCharts.h
   ReplayCarver.cpp ReplayCarver.h ReplayModel.cpp ReplayModel.h ForcePlot.cpp ForcePlot.h
   RecordingsDock.cpp RecordingsDock.h RecordingsDockOpen.cpp
-  SessionSupervisor.cpp SessionSupervisor.h SessionDock.cpp SessionDock.h)
+  SessionSupervisor.cpp SessionSupervisor.h SessionDock.cpp SessionDock.h
+  InstructorPanel.cpp InstructorPanel.h CriticalDistanceLabel.h)
 fivrs_module_headers(fivrs_app app)
 target_link_libraries(fivrs_app PUBLIC fivrs_report fivrs_drilling fivrs_io fivrs_model fivrs_widgets fivrs_sim fivrs_sim_metrics fivrs_devices fivrs_io_replay fivrs_pacs_ui fivrs_editor_ui)
 target_link_libraries(fivrs_app PUBLIC Qt6::Charts)
@@ -35,7 +36,8 @@ target_compile_definitions(fivrs_app PRIVATE
 find_package(Qt6 6.4 REQUIRED COMPONENTS Network)
 add_library(fivrs_session_control STATIC
   session/ControlProtocol.cpp session/ControlProtocol.h session/ControlChannel.cpp session/ControlChannel.h
-  session/SessionOptions.cpp session/SessionOptions.h)
+  session/SessionOptions.cpp session/SessionOptions.h
+  session/MirrorFrame.cpp session/MirrorFrame.h)
 fivrs_module_headers(fivrs_session_control app/session)
 target_link_libraries(fivrs_session_control PUBLIC Qt6::Core Qt6::Network fivrs_sim_streams fivrs_io_recording)
 target_link_libraries(fivrs_app PUBLIC fivrs_session_control)
@@ -46,7 +48,8 @@ add_library(fivrs_session STATIC
   session/SessionOutput.cpp session/SessionOutput.h
   session/ImmersiveSession.cpp session/ImmersiveSession.h
   session/CalibrationSequence.cpp session/CalibrationSequence.h
-  session/EyeTrackingSession.cpp session/EyeTrackingSession.h)
+  session/EyeTrackingSession.cpp session/EyeTrackingSession.h
+  session/InstructorLink.cpp session/InstructorLink.h)
 # The session process links the drilling session, the views and the protocol: no main window, no docks.
 target_link_libraries(fivrs_session PUBLIC fivrs_drilling fivrs_session_control fivrs_io fivrs_eyetracking)
 add_executable(fivrs-session session/main.cpp)

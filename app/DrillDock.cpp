@@ -1,5 +1,7 @@
 #include "DrillDock.h"
 
+#include "CriticalDistanceLabel.h"
+
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDir>
@@ -62,6 +64,15 @@ DrillDock::DrillDock(DrillSession* session, DrillSoundPlayer* sound, QWidget* pa
   form->addRow(tr("Critical margin"), margin_);
   fixture_ = new QCheckBox(tr("Virtual fixture: critical structures cannot be drilled"), this);
   form->addRow(fixture_);
+  distanceFixture_ = new QDoubleSpinBox(this);
+  distanceFixture_->setRange(0.0, 10.0);
+  distanceFixture_->setSingleStep(0.5);
+  distanceFixture_->setSuffix(tr(" mm"));
+  distanceFixture_->setSpecialValueText(tr("off"));
+  distanceFixture_->setValue(session_->parameters().distanceFixtureMm);
+  distanceFixture_->setToolTip(tr("A force pushes the drill away from a critical structure once the burr is this close "
+                                  "(measured by distance, before the burr touches it)"));
+  form->addRow(tr("Fixture by distance"), distanceFixture_);
   mute_ = new QCheckBox(tr("Mute drill sound"), this);
   if (!sound_ || !sound_->available()) {
     mute_->setEnabled(false);
@@ -148,6 +159,7 @@ DrillDock::DrillDock(DrillSession* session, DrillSoundPlayer* sound, QWidget* pa
   connect(speed_, &QSlider::valueChanged, this, [this](int v) { session_->mixer()->setDefaultSpeed(v / 100.0); });
   connect(margin_, &QDoubleSpinBox::valueChanged, this, &DrillDock::applyParameters);
   connect(fixture_, &QCheckBox::toggled, this, &DrillDock::applyParameters);
+  connect(distanceFixture_, &QDoubleSpinBox::valueChanged, this, &DrillDock::applyParameters);
   connect(mute_, &QCheckBox::toggled, this, [this](bool m) { if (sound_) sound_->setMuted(m); });
   connect(undo_, &QPushButton::clicked, session_, &DrillSession::undoStroke);
   connect(reset_, &QPushButton::clicked, session_, &DrillSession::resetAnatomy);
@@ -184,6 +196,7 @@ void DrillDock::applyParameters() {
   sim::DrillParameters p = session_->parameters();
   p.criticalMarginMm = margin_->value();
   p.virtualFixture = fixture_->isChecked();
+  p.distanceFixtureMm = distanceFixture_->value();
   session_->setParameters(p);
 }
 
@@ -211,9 +224,12 @@ void DrillDock::onStateUpdated() {
   force_->setValue(int(std::min(1.0, f / maxF) * 1000));
   forceText_->setText(tr("%1 N").arg(f, 0, 'f', 2));
   removed_->setText(tr("%1 mm³").arg(s.removedVolumeMm3, 0, 'f', 1));
-  nearest_->setText(s.nearestCriticalSegment >= 0
-                        ? tr("%1, %2 mm").arg(session_->segmentName(s.nearestCriticalSegment)).arg(s.nearestCriticalMm, 0, 'f', 1)
-                        : session_->knowsCriticalStructures() ? tr("none within reach") : tr("none known"));
+  if (s.nearestCriticalSegment >= 0 && s.nearestCriticalMm < 1e8) {
+    showCriticalDistance(nearest_, session_->segmentName(s.nearestCriticalSegment), s.nearestCriticalMm);
+  } else {
+    nearest_->setStyleSheet({});
+    nearest_->setText(session_->knowsCriticalStructures() ? tr("measuring…") : tr("none known"));
+  }
   loop_->setText(tr("%1 Hz, worst tick %2 µs").arg(session_->tickRateHz(), 0, 'f', 0).arg(session_->worstTickMicros(), 0, 'f', 0));
 }
 

@@ -22,6 +22,7 @@ struct MetricsSession {
   QList<QPointF> force;  // |F| (N) over time (s)
   QList<QPointF> speed;  // mm/s over time (s), box-filtered as the metrics are
   QColor colour;
+  QString recordingPath;  // where the session was read from (empty: not from a recording)
 };
 
 namespace metrics_charts {

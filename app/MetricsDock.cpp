@@ -1,5 +1,6 @@
 #include "MetricsDock.h"
 
+#include <QApplication>
 #include <QChart>
 #include <QChartView>
 #include <QEvent>
@@ -7,6 +8,7 @@
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QListWidget>
+#include <QMenu>
 #include <QMessageBox>
 #include <QPushButton>
 #include <QSaveFile>
@@ -14,9 +16,12 @@
 #include <QTabWidget>
 #include <QTableWidget>
 #include <QVBoxLayout>
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
+
+#include "app/report/SessionReport.h"
 
 namespace fivrs {
 
@@ -134,6 +139,13 @@ MetricsDock::MetricsDock(QWidget* parent) : QWidget(parent) {
   exportJson_ = new QPushButton(tr("Export JSON…"), this);
   exportJson_->setToolTip(tr("Every session's metrics as fivrs-cli metrics --json prints them"));
   clear_ = new QPushButton(tr("Clear"), this);
+  report_ = new QPushButton(tr("Report…"), this);
+  report_->setToolTip(tr("A PDF report of the selected session: metrics, plots, removed volume, critical events"));
+  auto* reportMenu = new QMenu(report_);
+  reportMenu->addAction(tr("Report…"), this, [this] { chooseAndReport(false); });
+  reportMenu->addAction(tr("Report against reference sessions…"), this, [this] { chooseAndReport(true); });
+  report_->setMenu(reportMenu);
+  buttons->addWidget(report_);
   buttons->addWidget(exportCsv_);
   buttons->addWidget(exportJson_);
   buttons->addWidget(clear_);
@@ -162,6 +174,7 @@ MetricsDock::MetricsDock(QWidget* parent) : QWidget(parent) {
   layout->addWidget(tabs_, 1);
 
   connect(list_, &QListWidget::currentRowChanged, this, &MetricsDock::showStrokes);
+  connect(list_, &QListWidget::currentRowChanged, this, &MetricsDock::updateReportButton);
   connect(exportCsv_, &QPushButton::clicked, this, [this] { chooseAndExport(false); });
   connect(exportJson_, &QPushButton::clicked, this, [this] { chooseAndExport(true); });
   connect(clear_, &QPushButton::clicked, this, &MetricsDock::clear);
@@ -174,9 +187,10 @@ QChart* MetricsDock::speedChart() const { return speed_->chart(); }
 QChart* MetricsDock::removalChart() const { return removal_->chart(); }
 
 void MetricsDock::addSession(const QString& label, const sim::SessionMetrics& metrics,
-                             const sim::MetricsInput& input) {
+                             const sim::MetricsInput& input, const QString& recordingPath) {
   sessions_.push_back(metrics_charts::makeSession(label, metrics, input,
                                                   metrics_charts::sessionColour(sessionCount())));
+  sessions_.back().recordingPath = recordingPath;
   auto* item = new QListWidgetItem(label, list_);
   QPixmap swatch(12, 12);
   swatch.fill(sessions_.back().colour);
@@ -200,6 +214,49 @@ void MetricsDock::rebuild() {
   exportCsv_->setEnabled(!sessions_.empty());
   exportJson_->setEnabled(!sessions_.empty());
   clear_->setEnabled(!sessions_.empty());
+  updateReportButton();
+}
+
+void MetricsDock::updateReportButton() {
+  const int row = list_->currentRow();
+  report_->setEnabled(row >= 0 && row < sessionCount() && !sessions_[std::size_t(row)].recordingPath.isEmpty());
+}
+
+bool MetricsDock::writeReport(const QString& path, const QString& referenceFolder, QString* error,
+                              QStringList* notes) const {
+  const int row = list_->currentRow();
+  if (row < 0 || row >= sessionCount() || sessions_[std::size_t(row)].recordingPath.isEmpty()) {
+    if (error) *error = tr("Select a session read from a recording first.");
+    return false;
+  }
+  report::ReportRequest request;
+  request.recording = sessions_[std::size_t(row)].recordingPath.toStdString();
+  request.references = referenceFolder.toStdString();
+  request.out = path.toStdString();
+  // On this thread: the pictures render with VTK offscreen, which is not safe beside the views'
+  // own rendering from a worker thread. A report takes a second or two.
+  QApplication::setOverrideCursor(Qt::WaitCursor);
+  const report::ReportOutcome outcome = report::writeSessionReport(request);
+  QApplication::restoreOverrideCursor();
+  if (notes)
+    for (const std::string& w : outcome.warnings) notes->append(QString::fromStdString(w));
+  if (!outcome.ok && error) *error = QString::fromStdString(outcome.error);
+  return outcome.ok;
+}
+
+void MetricsDock::chooseAndReport(bool withReferences) {
+  QString references;
+  if (withReferences) {
+    references = QFileDialog::getExistingDirectory(this, tr("Folder of reference sessions (e.g. attendings')"));
+    if (references.isEmpty()) return;
+  }
+  const QString path = QFileDialog::getSaveFileName(this, tr("Save the session report"), QStringLiteral("report.pdf"),
+                                                    tr("PDF (*.pdf)"));
+  if (path.isEmpty()) return;
+  QString error;
+  QStringList notes;
+  if (!writeReport(path, references, &error, &notes)) QMessageBox::warning(this, tr("Session report"), error);
+  else if (!notes.isEmpty()) QMessageBox::information(this, tr("Session report"), notes.join("\n"));
 }
 
 void MetricsDock::fillSummary() {

@@ -3,7 +3,8 @@
 // table (one column per session), force and speed over time, removal per segment and the
 // strokes of the session selected in the list; Export CSV... / Export JSON... write every
 // session listed (sim::comparisonCsv / comparisonJson). The window computes the metrics
-// (sim::computeSessionMetrics) and hands them in with addSession().
+// (sim::computeSessionMetrics) and hands them in with addSession(). Report... writes the selected
+// session's report (app/report/SessionReport.h), optionally against a folder of reference sessions.
 #include <QWidget>
 #include <vector>
 
@@ -25,13 +26,17 @@ class MetricsDock : public QWidget {
 
   // Adds a session (the time series are taken from `input`) and selects it.
   void addSession(const QString& label, const sim::SessionMetrics& metrics,
-                  const sim::MetricsInput& input);
+                  const sim::MetricsInput& input, const QString& recordingPath = {});
   void clear();
   int sessionCount() const { return int(sessions_.size()); }
 
   // What the export buttons write, without the file dialog. false with a message on failure.
   bool exportCsv(const QString& path, QString* error = nullptr) const;
   bool exportJson(const QString& path, QString* error = nullptr) const;
+  // What Report... writes for the selected session, without the dialogs: the PDF at `path`,
+  // against the sessions under `referenceFolder` when given. Warnings (no pictures...) in *notes.
+  bool writeReport(const QString& path, const QString& referenceFolder, QString* error = nullptr,
+                   QStringList* notes = nullptr) const;
 
   QListWidget* sessionList() const { return list_; }
   QTableWidget* summaryTable() const { return summary_; }
@@ -42,6 +47,7 @@ class MetricsDock : public QWidget {
   QChart* removalChart() const;
   QPushButton* exportCsvButton() const { return exportCsv_; }
   QPushButton* exportJsonButton() const { return exportJson_; }
+  QPushButton* reportButton() const { return report_; }
 
  protected:
   void changeEvent(QEvent* event) override;
@@ -51,6 +57,8 @@ class MetricsDock : public QWidget {
   void fillSummary();
   void showStrokes(int row);
   void chooseAndExport(bool json);
+  void chooseAndReport(bool withReferences);
+  void updateReportButton();
   void applyThemes();
   std::vector<sim::LabelledMetrics> labelled() const;
 
@@ -59,6 +67,7 @@ class MetricsDock : public QWidget {
   QPushButton* exportCsv_;
   QPushButton* exportJson_;
   QPushButton* clear_;
+  QPushButton* report_;
   QTabWidget* tabs_;
   QTableWidget* summary_;
   QTableWidget* strokes_;

@@ -24,6 +24,8 @@
 
 #include "ForcePlot.h"
 #include "ReplayModel.h"
+#include "core/RemovedVolume.h"
+#include "io/replay/ReplayCarving.h"
 #include "model/Document.h"
 #include "sim/streams/Burr.h"
 #include "widgets/View3DWidget.h"
@@ -136,6 +138,12 @@ void RecordingsDock::buildUi() {
   stateLabel_ = new QLabel(this);
   stateLabel_->setWordWrap(true);
   layout->addWidget(stateLabel_);
+  removedButton_ = new QPushButton(tr("Show removed volume"), this);
+  removedButton_->setToolTip(tr("What the session had drilled away by the replay time, coloured by segment "
+                                "(critical structures in red) over the faint intact anatomy"));
+  removedButton_->setEnabled(false);
+  layout->addWidget(removedButton_);
+  connect(removedButton_, &QPushButton::clicked, this, [this] { showRemovedVolume(); });
 
   forcePlot_ = new ForcePlot(this);
   layout->addWidget(forcePlot_, 1);
@@ -157,6 +165,20 @@ void RecordingsDock::buildUi() {
           [this](int i) { model_->setSpeed(speedCombo_->itemData(i).toDouble()); });
   connect(forcePlot_, &ForcePlot::timeClicked, model_, &ReplayModel::setTime);
   connect(events_, &QListWidget::itemClicked, this, &RecordingsDock::onEventClicked);
+}
+
+bool RecordingsDock::showRemovedVolume() {
+  const std::shared_ptr<Dataset> replay = model_->dataset();
+  if (!replay) return false;
+  const std::vector<uint8_t> removed = recording::removedMaskAt(model_->recording(), replay->geometry(), model_->time());
+  auto view = std::const_pointer_cast<Dataset>(removedVolumeView(*replay, removed));
+  view->name = tr("%1 (removed volume at %2 s)")
+                   .arg(QString::fromStdString(model_->recording().meta.sessionId))
+                   .arg(model_->time(), 0, 'f', 1)
+                   .toStdString();
+  document_->setActiveIndex(document_->addDataset(view));
+  emit statusMessage(tr("Showing %1").arg(QString::fromStdString(view->name)));
+  return true;
 }
 
 void RecordingsDock::openFileWithDialog() {
@@ -188,7 +210,7 @@ bool RecordingsDock::replayShown() const {
 
 void RecordingsDock::onRecordingChanged() {
   const bool has = model_->hasRecording();
-  for (QWidget* w : std::initializer_list<QWidget*>{timeline_, playButton_, speedCombo_, forcePlot_, events_})
+  for (QWidget* w : std::initializer_list<QWidget*>{timeline_, playButton_, speedCombo_, forcePlot_, events_, removedButton_})
     w->setEnabled(has);
   events_->clear();
   eventsDone_ = std::size_t(-1);

@@ -52,6 +52,10 @@ class RecordingsDock : public QWidget {
   void setAnatomyChooser(AnatomyChooser chooser) { chooseAnatomy_ = std::move(chooser); }
 
   ReplayModel* model() const { return model_; }
+  // Adds the removed-volume view (core/RemovedVolume.h) of the replay at its current time as a data
+  // set of its own and shows it: what was drilled away, coloured by segment. False without a replay.
+  bool showRemovedVolume();
+  QPushButton* removedVolumeButton() const { return removedButton_; }
   // True while the replayed data set is the Document's active one (the replay then drives the
   // views and the drill in the 3D view).
   bool replayShown() const;
@@ -113,6 +117,7 @@ class RecordingsDock : public QWidget {
   QLabel* timeLabel_ = nullptr;
   QLabel* stateLabel_ = nullptr;
   QPushButton* playButton_ = nullptr;
+  QPushButton* removedButton_ = nullptr;
   QComboBox* speedCombo_ = nullptr;
   ForcePlot* forcePlot_ = nullptr;
   QListWidget* events_ = nullptr;

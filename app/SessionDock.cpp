@@ -1,5 +1,8 @@
 #include "SessionDock.h"
 
+#include "CriticalDistanceLabel.h"
+#include "InstructorPanel.h"
+
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDateTime>
@@ -114,6 +117,7 @@ SessionDock::SessionDock(Document* document, SessionSupervisor* supervisor, QWid
   eyes_->setWordWrap(true);
   warning_ = new QLabel;
   warning_->setStyleSheet("color: #c62828; font-weight: bold");
+  nearest_ = new QLabel;
   log_ = new QPlainTextEdit;
   log_->setReadOnly(true);
   log_->setMaximumBlockCount(2000);
@@ -124,7 +128,9 @@ SessionDock::SessionDock(Document* document, SessionSupervisor* supervisor, QWid
   layout->addWidget(state_);
   layout->addWidget(live_);
   layout->addWidget(eyes_);
+  layout->addWidget(nearest_);
   layout->addWidget(warning_);
+  layout->addWidget(instructor_ = new InstructorPanel(supervisor_, this), 1);
   layout->addWidget(log_, 1);
 
   connect(browse, &QPushButton::clicked, this, [this] {
@@ -265,6 +271,7 @@ void SessionDock::onStateChanged() {
   if (!running) {
     warning_->clear();
     eyes_->clear();
+    nearest_->clear();
   }
 }
 
@@ -282,6 +289,8 @@ void SessionDock::onStatus() {
   recordToggle_->setToolTip(s.recording ? tr("Close the recording; drilling goes on")
                                         : tr("Restart on the intact anatomy and record (a recording always starts intact)"));
   warning_->setText(s.warning.isEmpty() ? s.status : s.warning);
+  if (s.nearestStructure.isEmpty()) nearest_->clear();
+  else showCriticalDistance(nearest_, tr("Nearest critical: %1").arg(s.nearestStructure), s.nearestMm);
   if (s.eyeState.isEmpty()) {
     eyes_->clear();
   } else {

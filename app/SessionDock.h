@@ -17,6 +17,8 @@ class QPushButton;
 
 namespace fivrs {
 
+class InstructorPanel;
+
 class Document;
 class SessionSupervisor;
 
@@ -35,6 +37,8 @@ class SessionDock : public QWidget {
   QLabel* stateLabel() const { return state_; }
   QLabel* statusLabel() const { return live_; }
   QLabel* eyeTrackerLabel() const { return eyes_; }
+  QLabel* nearestLabel() const { return nearest_; }
+  InstructorPanel* instructorPanel() const { return instructor_; }
   QPushButton* calibrateButton() const { return calibrate_; }
   QPlainTextEdit* log() const { return log_; }
   QLineEdit* participant() const { return participant_; }
@@ -79,6 +83,8 @@ class SessionDock : public QWidget {
   QLabel* state_;
   QLabel* live_;
   QLabel* warning_;
+  QLabel* nearest_;  // the nearest critical structure, coloured by distance
+  InstructorPanel* instructor_;
   QPlainTextEdit* log_;
 };
 

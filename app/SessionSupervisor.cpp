@@ -2,6 +2,7 @@
 
 #include <QCoreApplication>
 #include <QDir>
+#include <QImage>
 #include <QFileInfo>
 #include <QJsonArray>
 #include <QLocalServer>
@@ -14,6 +15,8 @@
 #include "io/recording/RecordingFileReader.h"
 #include "io/recording/SessionReader.h"
 #include "app/session/ControlChannel.h"
+#include "app/session/ControlProtocol.h"
+#include "app/session/MirrorFrame.h"
 
 namespace fivrs {
 
@@ -185,6 +188,15 @@ void SessionSupervisor::onMessage(const QJsonObject& m) {
     status_.warning = m.value("warning").toString();
     status_.status = m.value("status").toString();
     status_.sessionTimeS = m.value("time_s").toDouble();
+    status_.nearestStructure = m.value("nearest_structure").toString();
+    status_.nearestMm = m.value("nearest_mm").toDouble(-1);
+    const QJsonObject instructor = m.value("instructor").toObject();
+    status_.paused = instructor.value("paused").toBool();
+    status_.instructorMessage = instructor.value("instructor_message").toString();
+    const QJsonObject mirror = instructor.value("mirror").toObject();
+    status_.mirrorOn = mirror.value("on").toBool();
+    status_.mirrorFrames = mirror.value("frames").toInteger();
+    status_.mirrorHz = mirror.value("hz").toDouble();
     const QJsonObject eyes = m.value("eye_tracker").toObject();
     status_.eyeState = eyes.value("state").toString();
     status_.eyeMessage = eyes.value("message").toString();
@@ -194,6 +206,8 @@ void SessionSupervisor::onMessage(const QJsonObject& m) {
     emit statusUpdated();
   } else if (type == "reply") {
     emit commandReplied(m.value("id").toInt(), m.value("ok").toBool(), m.value("message").toString());
+  } else if (type == "mirror_frame") {
+    if (m.value("key").toString() == mirrorKey_) readMirrorFrame();  // not a frame of an earlier mirror
   } else if (type == "log") {
     log(m.value("text").toString());
   } else if (type == "bye") {
@@ -239,6 +253,7 @@ void SessionSupervisor::killHung() {
 void SessionSupervisor::onFinished(int exitCode, QProcess::ExitStatus exitStatus) {
   watchdog_.stop();
   killTimer_.stop();
+  mirror_.reset();  // the session's segment goes with it
   if (channel_) {
     channel_->deleteLater();
     channel_ = nullptr;
@@ -285,5 +300,41 @@ void SessionSupervisor::checkRecording() {
 }
 
 void SessionSupervisor::log(const QString& line) { emit logged(line); }
+
+bool SessionSupervisor::startMirror(double maxHz, int maxWidth) {
+  if (!channel_) return false;
+  static std::atomic<int> counter{0};
+  mirrorKey_ = QStringLiteral("fivrs-mirror-%1-%2").arg(QCoreApplication::applicationPid()).arg(++counter);
+  mirror_ = std::make_unique<session::MirrorReader>();
+  return sendCommand(session::command::kMirror, {{"on", true}, {"key", mirrorKey_}, {"max_hz", maxHz}, {"max_width", maxWidth}}) >= 0;
+}
+
+void SessionSupervisor::stopMirror() {
+  if (channel_) sendCommand(session::command::kMirror, {{"on", false}});
+  mirror_.reset();
+}
+
+int SessionSupervisor::sendMessage(const QString& text, double seconds) {
+  return sendCommand(session::command::kMessage, {{"text", text}, {"seconds", seconds}});
+}
+
+int SessionSupervisor::setPaused(bool paused) { return sendCommand(session::command::kPause, {{"on", paused}}); }
+
+// The session created the segment before it announced the first frame: attach then, once.
+void SessionSupervisor::readMirrorFrame() {
+  if (!mirror_) return;  // stopped here, frames still in flight
+  if (!mirror_->attached()) {
+    QString error;
+    if (!mirror_->attach(mirrorKey_, &error)) {
+      log(error);
+      return;  // tried again at the next frame
+    }
+  }
+  session::MirrorImage image;
+  if (!mirror_->read(&image)) return;
+  const QImage frame(reinterpret_cast<const uchar*>(image.rgb.constData()), image.width, image.height, image.width * 3,
+                     QImage::Format_RGB888);
+  emit mirrorFrame(frame.copy(), qint64(image.seq));
+}
 
 }  // namespace fivrs

@@ -15,6 +15,13 @@
 
 #include "app/session/SessionOptions.h"
 
+#include <memory>
+
+class QImage;
+namespace fivrs::session {
+class MirrorReader;
+}
+
 class QLocalServer;
 
 namespace fivrs {
@@ -36,6 +43,14 @@ class SessionSupervisor : public QObject {
     QStringList recordingFiles;
     QString burr, warning, status;
     double sessionTimeS = 0;
+    QString nearestStructure;  // the nearest critical structure (empty: none known) and its distance
+    double nearestMm = -1;
+    // The instructor's side (InstructorLink.h): drilling paused, the message on the HUD, the mirror.
+    bool paused = false;
+    QString instructorMessage;
+    bool mirrorOn = false;
+    qint64 mirrorFrames = 0;
+    double mirrorHz = 0;
     // The eye tracker's, when the session has one: its state ("connected"...), message, gaze
     // samples so far, whether the calibration runs, and the last validation accuracy (NaN: none).
     QString eyeState, eyeMessage;
@@ -64,6 +79,14 @@ class SessionSupervisor : public QObject {
   // Sends a command (ControlProtocol); returns its id, or -1 when no session is connected.
   int sendCommand(const QString& command, const QJsonObject& arguments = {});
 
+  // The live mirror: the session puts what the trainee sees into shared memory at up to maxHz,
+  // mirrorFrame() brings each frame here. False when no session is connected.
+  bool startMirror(double maxHz = 10.0, int maxWidth = 640);
+  void stopMirror();
+  // The instructor's message in the trainee's HUD (empty clears it), and pausing the drill.
+  int sendMessage(const QString& text, double seconds = 10.0);
+  int setPaused(bool paused);
+
   State state() const { return state_; }
   bool running() const {
     return state_ == State::Starting || state_ == State::Running || state_ == State::Stopping || state_ == State::Hung;
@@ -82,6 +105,8 @@ class SessionSupervisor : public QObject {
   void commandReplied(int id, bool ok, const QString& message);
   // After a session ended by itself, crashed or hung: its recording files were checked.
   void recordingChecked(int readable, int total, const QString& summary);
+  // A mirror frame arrived (seq counts the session's frames: gaps are frames this side skipped).
+  void mirrorFrame(const QImage& frame, qint64 seq);
 
  private:
   void setState(State s);
@@ -91,6 +116,7 @@ class SessionSupervisor : public QObject {
   void watchdog();
   void killHung();
   void checkRecording();
+  void readMirrorFrame();
   void log(const QString& line);
 
   QString executable_;
@@ -107,6 +133,8 @@ class SessionSupervisor : public QObject {
   QElapsedTimer sinceMessage_, sinceStart_;
   bool heard_ = false;
   int nextCommand_ = 1;
+  std::unique_ptr<session::MirrorReader> mirror_;
+  QString mirrorKey_;
 };
 
 }  // namespace fivrs

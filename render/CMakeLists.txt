@@ -7,6 +7,7 @@ add_library(fivrs_render STATIC
   SurfaceFieldBuilder.cpp SurfaceFieldBuilder.h
   HeadsetProfile.cpp HeadsetProfile.h
   LensDistortion.cpp LensDistortion.h
-  Lightmap.cpp Lightmap.h)
+  Lightmap.cpp Lightmap.h
+  CriticalDistanceRamp.cpp CriticalDistanceRamp.h)
 fivrs_module_headers(fivrs_render render)
 target_link_libraries(fivrs_render PUBLIC fivrs_core PRIVATE nlohmann_json::nlohmann_json)

@@ -37,6 +37,10 @@ struct DrillParameters {
   double distanceFixtureMm = 0.0;
   double distanceFixtureStiffnessNPerMm = 0.6;
 
+  // The instructor paused drilling: the burr does not spin (nothing is removed), while the
+  // anatomy is still felt.
+  bool paused = false;
+
   int maxUndoStrokes = 32;
   // Voxel entries the undo history keeps over all its strokes, allocated when the session starts
   // (5 bytes each: 40 MB at most, less on a smaller anatomy). The oldest strokes make room; one

@@ -124,8 +124,8 @@ void DrillSimulation::updateDrillSwitch(const DrillInput& input) {
     deviceConnected_ = input.commandDeviceConnected;
     publishEvent(deviceConnected_ ? SimEventKind::DeviceConnected : SimEventKind::DeviceDisconnected);
   }
-  // Safety: a drill whose command device went away stops in this very tick.
-  const bool on = input.drillOn && deviceConnected_;
+  // Safety: a drill whose command device went away stops in this very tick (and a pause too).
+  const bool on = input.drillOn && deviceConnected_ && !params_.paused;
   if (on != state_.drillOn) {
     state_.drillOn = on;
     publishEvent(on ? SimEventKind::DrillOn : SimEventKind::DrillOff);

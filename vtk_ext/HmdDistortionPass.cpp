@@ -49,6 +49,13 @@ void HmdDistortionPass::setLensCorrection(bool on) {
   Modified();
 }
 
+unsigned int HmdDistortionPass::eyeFramebuffer(int eye, int* width, int* height) const {
+  if (eye < 0 || eye > 1 || !targets_[eye] || !lastError_.empty() || !lensCorrection_) return 0;
+  *width = targetSize_[0];
+  *height = targetSize_[1];
+  return targets_[eye]->GetFBOIndex();
+}
+
 vtkCamera* HmdDistortionPass::eyeCamera(int eye) const { return eyeCameras_[eye == 0 ? 0 : 1]; }
 
 HmdDistortionPass::Layout HmdDistortionPass::layout(const HeadsetProfile& p, int width, int height) {

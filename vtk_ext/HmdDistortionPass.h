@@ -59,6 +59,10 @@ class HmdDistortionPass : public vtkRenderPass {
   const std::string& lastError() const { return lastError_; }
   // The eye cameras of the last frame (0 left, 1 right).
   vtkCamera* eyeCamera(int eye) const;
+  // The OpenGL framebuffer holding eye `eye`'s image of the last frame before the lens warp, and
+  // its size; 0 when the last frame had none (lens correction off, a fallback to mono). For the
+  // instructor's mirror, read while the frame's context is current.
+  unsigned int eyeFramebuffer(int eye, int* width, int* height) const;
 
   // What renders each eye image (null: VTK's own steps).
   void setDelegate(vtkRenderPass* delegate);

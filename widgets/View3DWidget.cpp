@@ -35,8 +35,10 @@
 #include <vtkUnsignedCharArray.h>
 #include <vtkVolume.h>
 
+#include "FrameMirror.h"
 #include "View3DHmd.h"
 #include "VtkBridgeWidget.h"
+#include "vtk_ext/HmdDistortionPass.h"
 #include "vtk_ext/VolumeScene.h"
 
 namespace fivrs {
@@ -291,6 +293,17 @@ void View3DWidget::updateCrosshairGeometry() {
 }
 
 void View3DWidget::render() { bridge_->update(); }
+
+QImage View3DWidget::captureMirror(int maxWidth) {
+  if (!mirror_) mirror_ = std::make_unique<FrameMirror>();
+  int w = 0, h = 0;
+  if (HmdDistortionPass* pass = hmdPass())
+    if (const unsigned int eye = pass->eyeFramebuffer(0, &w, &h))
+      return mirror_->capture(eye, w, h, maxWidth, bridge_->defaultFramebufferObject());
+  const qreal dpr = bridge_->devicePixelRatioF();
+  return mirror_->capture(bridge_->defaultFramebufferObject(), int(std::lround(bridge_->width() * dpr)),
+                          int(std::lround(bridge_->height() * dpr)), maxWidth, bridge_->defaultFramebufferObject());
+}
 
 QImage View3DWidget::grabRendered() {
   // A hidden view has not laid out its child yet; the frame must have this widget's size.

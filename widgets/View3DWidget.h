@@ -24,6 +24,7 @@ namespace fivrs {
 
 class DrillActor;
 struct HeadsetProfile;
+class FrameMirror;
 class HmdDistortionPass;
 class View3DHmd;
 class VolumeScene;
@@ -88,6 +89,10 @@ class View3DWidget : public QWidget {
   void render();
   // Renders now and returns the frame (RGB32, device pixels).
   QImage grabRendered();
+  // For the instructor's mirror, from a frameRendered() slot (the frame's context is current): what
+  // the user sees, at most maxWidth pixels wide, without rendering again. In HMD mode the left eye
+  // before the lens warp; otherwise the view. Null outside a frameRendered() slot.
+  QImage captureMirror(int maxWidth);
 
   VtkBridgeWidget* bridge() const { return bridge_; }
   vtkRenderer* renderer() const;
@@ -117,6 +122,7 @@ class View3DWidget : public QWidget {
   vtkSmartPointer<vtkTextActor> overlayTextActor_;
   QString overlayText_;
   std::unique_ptr<View3DHmd> hmd_;
+  std::unique_ptr<FrameMirror> mirror_;
   unsigned long charTag_ = 0, startTag_ = 0;
   Subscription settingsSubscription_;  // last: ends before the scene it updates
 };

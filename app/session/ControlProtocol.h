@@ -11,13 +11,14 @@
 //                 validation_deg}, sound {available, muted, reason}}  every 250 ms
 //     reply      {id, ok, message}                              to every command
 //     log        {text}                                         what the session's log says
+//     mirror_frame {key, seq, width, height}                    a mirror frame is in the shared memory
 //     bye        {files}                                        the session ends cleanly
 //   workstation -> session
 //     welcome    {protocol}                 the workstation speaks this version; else:
 //     error      {message}                  and the connection is closed
 //     command    {id, command, ...}         command = start_recording {folder, participant},
 //                                           stop_recording, reset, undo, burr {burr_mm,
-//                                           burr_type}, calibrate, mute {on}, stop
+//                                           burr_type}, calibrate, mute {on}, stop, mirror, message, pause
 //
 // Heartbeats come from the session's GUI thread, so a hung render loop is as silent as a crash.
 // The protocol version changes when a message's meaning changes; new optional fields do not.
@@ -45,6 +46,12 @@ inline constexpr const char* kBurr = "burr";
 inline constexpr const char* kStop = "stop";
 inline constexpr const char* kCalibrate = "calibrate";  // the eye tracker's calibration sequence
 inline constexpr const char* kMute = "mute";  // {on: bool}: the drill sound and warning cue
+// The instructor (InstructorLink.h): mirror {on, key, max_hz, max_width}, message {text, seconds},
+// pause {on}. While mirroring, the session sends mirror_frame {key, seq, width, height} after each
+// frame it put into the shared memory `key` (MirrorFrame.h).
+inline constexpr const char* kMirror = "mirror";
+inline constexpr const char* kMessage = "message";
+inline constexpr const char* kPause = "pause";
 }  // namespace command
 
 // One message as a line (compact JSON + '\n').

@@ -1,5 +1,7 @@
 #include "ImmersiveSession.h"
 
+#include "InstructorLink.h"
+
 #include <QCoreApplication>
 #include <QFileInfo>
 #include <QImage>
@@ -149,6 +151,9 @@ bool ImmersiveSession::startDrilling(QString* error) {
     connect(drill_->mixer(), &devices::InputMixer::commandDeviceLost, this, [this](const QString& m) {
       status_ = tr("Drill stopped: %1").arg(m);
     });
+    instructor_ = new InstructorLink(
+        drill_, [this](const QJsonObject& m) { if (control_) control_->send(m); },
+        [this] { return drill_->sessionClock()(); }, this);
   }
   drill_->setRecording(options_.recordFolder, options_.participant);
   drill_->setRecordGaze(!options_.eyeTracker.isEmpty());
@@ -170,6 +175,7 @@ bool ImmersiveSession::startDrilling(QString* error) {
     return false;
   }
   drill_->setBurr(options_.burr);
+  instructor_->applyPause();  // a pause holds across a new trial
   if (drill_->recording()) recordingClock_.start();
   output_->view()->bridge()->setFocus();
   return true;
@@ -205,6 +211,8 @@ void ImmersiveSession::pollEyeTracker() {
 
 void ImmersiveSession::onFrame() {
   ++frames_;
+  // First, while the frame is in the framebuffer and its context current.
+  if (instructor_) instructor_->onFrame(output_->view());
   pollEyeTracker();
   // What the trainee saw from where: the head camera, every presented frame.
   if (drill_ && drill_->recording()) {
@@ -237,11 +245,16 @@ void ImmersiveSession::updateHud() {
   h.recording = drill_->recording();
   h.recordingS = h.recording ? recordingClock_.elapsed() / 1000.0 : 0.0;
   h.warning = drill_->warningText();
+  if (drill_->active() && s.nearestCriticalSegment >= 0 && s.nearestCriticalMm < 1e8) {
+    h.nearest = drill_->segmentName(s.nearestCriticalSegment);
+    h.nearestMm = s.nearestCriticalMm;
+  }
   const QString eyes = eyes_ ? eyes_->hudText() : QString();
   h.status = eyes.isEmpty() ? status_ : eyes;
   // Said once on the HUD for the whole session: no warning will ever come.
   if (h.status.isEmpty() && drill_->active() && !drill_->knowsCriticalStructures())
     h.status = tr("No critical structures known: no warnings");
+  if (instructor_) instructor_->decorate(h);
   hud_->update(h);
 }
 
@@ -264,7 +277,12 @@ void ImmersiveSession::handleCommand(const QJsonObject& c) {
     if (control_) control_->send(replyMessage(id, ok, text));
     log(text);
   };
-  if (command == command::kStop) {
+  bool ok = false;
+  QString text;
+  if (instructor_ && instructor_->handle(command, c, &ok, &text)) {
+    reply(ok, text);
+    updateHud();
+  } else if (command == command::kStop) {
     reply(true, tr("Ending the session."));
     QTimer::singleShot(0, this, [this] { finish(0); });
   } else if (command == command::kMute) {
@@ -333,11 +351,20 @@ void ImmersiveSession::sendHeartbeat() {
                   {"recording_bytes", drill_->recordingBytes()},
                   {"recording_files", files},
                   {"warning", drill_->warningText()},
+                  {"nearest_structure", nearestStructure()},
+                  {"nearest_mm", s.nearestCriticalMm < 1e8 ? s.nearestCriticalMm : -1.0},
                   {"status", status_},
+                  {"instructor", instructor_ ? instructor_->status() : QJsonObject{}},
                   {"sound", QJsonObject{{"available", sound_ && sound_->available()},
                                         {"muted", sound_ && sound_->muted()},
                                         {"reason", sound_ ? sound_->unavailableReason() : QString()}}},
                   {"eye_tracker", eyeTrackerJson()}});
+}
+
+QString ImmersiveSession::nearestStructure() const {
+  const sim::DrillState& s = drill_->state();
+  if (!drill_->active() || s.nearestCriticalSegment < 0 || s.nearestCriticalMm >= 1e8) return {};
+  return drill_->segmentName(s.nearestCriticalSegment);
 }
 
 QJsonObject ImmersiveSession::eyeTrackerJson() const {

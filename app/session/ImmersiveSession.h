@@ -25,6 +25,8 @@ class View3DWidget;
 
 namespace fivrs::session {
 
+class InstructorLink;
+
 class ControlChannel;
 class EyeTrackingSession;
 class SessionHud;
@@ -69,6 +71,8 @@ class ImmersiveSession : public QObject {
   void captureCameras();
   void log(const QString& text);
   QJsonObject eyeTrackerJson() const;
+  // The nearest critical structure's name for the heartbeat; empty when none is known.
+  QString nearestStructure() const;
 
   SessionOptions options_;
   std::unique_ptr<Document> document_;
@@ -83,6 +87,7 @@ class ImmersiveSession : public QObject {
   // audio output; the session runs the same).
   DrillSoundPlayer* sound_ = nullptr;
   ControlChannel* control_ = nullptr;
+  InstructorLink* instructor_ = nullptr;  // with the drill session: mirror, messages, pause
   bool welcomed_ = false;
   QTimer frameTimer_, heartbeatTimer_, durationTimer_;
   QElapsedTimer clock_, frameClock_, recordingClock_;

@@ -6,6 +6,8 @@
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 
+#include "render/CriticalDistanceRamp.h"
+
 namespace fivrs::session {
 
 HudText hudText(const HudState& s) {
@@ -20,6 +22,12 @@ HudText hudText(const HudState& s) {
   }
   if (!s.warning.isEmpty()) t.bottom = QStringLiteral("WARNING: %1").arg(s.warning);
   t.status = s.status;
+  if (!s.instructor.isEmpty()) t.instructor = QStringLiteral("Instructor: %1").arg(s.instructor);
+  if (!s.nearest.isEmpty()) {
+    t.distance = QString::fromStdString(criticalDistanceText(s.nearest.toStdString(), s.nearestMm));
+    const RampColour c = criticalDistanceColour(s.nearestMm);
+    t.distanceRgb[0] = c.r, t.distanceRgb[1] = c.g, t.distanceRgb[2] = c.b;
+  }
   return t;
 }
 
@@ -55,6 +63,9 @@ SessionHud::SessionHud(vtkRenderer* renderer, double scale, double inset) {
   topRight_ = makeText(renderer, hi, hi, VTK_TEXT_RIGHT, VTK_TEXT_TOP, red, size);
   bottom_ = makeText(renderer, 0.5, lo + 0.06, VTK_TEXT_CENTERED, VTK_TEXT_BOTTOM, red, int(std::lround(22 * scale)));
   status_ = makeText(renderer, 0.5, lo, VTK_TEXT_CENTERED, VTK_TEXT_BOTTOM, amber, size);
+  distance_ = makeText(renderer, 0.5, hi, VTK_TEXT_CENTERED, VTK_TEXT_TOP, white, size);
+  const double cyan[3] = {0.5, 0.9, 1.0};
+  instructor_ = makeText(renderer, 0.5, hi - 0.07, VTK_TEXT_CENTERED, VTK_TEXT_TOP, cyan, size);
 }
 
 SessionHud::~SessionHud() = default;
@@ -65,6 +76,9 @@ void SessionHud::update(const HudState& state) {
   if (t.topRight != text_.topRight) show(topRight_, t.topRight);
   if (t.bottom != text_.bottom) show(bottom_, t.bottom);
   if (t.status != text_.status) show(status_, t.status);
+  if (t.distance != text_.distance) show(distance_, t.distance);
+  if (t.instructor != text_.instructor) show(instructor_, t.instructor);
+  distance_->GetTextProperty()->SetColor(t.distanceRgb[0], t.distanceRgb[1], t.distanceRgb[2]);
   text_ = t;
 }
 

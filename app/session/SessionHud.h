@@ -20,11 +20,17 @@ struct HudState {
   double recordingS = 0.0;
   QString warning;        // empty: none
   QString status;         // eye tracker, device loss...; empty: none
+  QString nearest;        // the nearest critical structure; empty: none known
+  double nearestMm = 0.0; // burr surface to it
+  QString instructor;     // the instructor's message; empty: none
 };
 
 // The text of each HUD corner (what the actors show; tests read it without rendering).
 struct HudText {
   QString topLeft, topRight, bottom, status;
+  QString distance;                    // top centre: the nearest critical structure and its distance
+  QString instructor;                  // below it: "Instructor: ..."
+  double distanceRgb[3] = {1, 1, 1};   // its colour (render/CriticalDistanceRamp.h)
 };
 HudText hudText(const HudState& state);
 
@@ -39,7 +45,7 @@ class SessionHud {
   const HudText& text() const { return text_; }
 
  private:
-  vtkSmartPointer<vtkTextActor> topLeft_, topRight_, bottom_, status_;
+  vtkSmartPointer<vtkTextActor> topLeft_, topRight_, bottom_, status_, distance_, instructor_;
   HudText text_;
 };
 

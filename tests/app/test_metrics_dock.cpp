@@ -18,7 +18,10 @@
 #include <QtTest>
 #include <cmath>
 
+#include "ReplayFixtures.h"
 #include "app/MetricsDock.h"
+#include "io/recording/SessionReader.h"
+#include "io/replay/RecordingMetrics.h"
 #include "support/GuiTestMain.h"
 
 using namespace fivrs;
@@ -192,6 +195,33 @@ class TestMetricsDock : public QObject {
     // Dwell counts each valid sample until the next valid one (at most 0.1 s): the blink adds 0.1 s.
     QCOMPARE(dock.summaryTable()->item(bone, 1)->text(), QString("0.59"));
     QCOMPARE(dock.summaryTable()->item(nerve, 1)->text(), QString("0.49"));  // the last sample has no next
+  }
+
+  void reportOfTheSelectedRecordedSession() {
+    QTemporaryDir dir;
+    auto block = test::writeBlockAnatomy((dir.path() + "/block.seg.nrrd").toStdString());
+    test::RecordOptions o;
+    o.folder = (dir.path() + "/rec").toStdString();
+    test::recordSession(*block, o);
+    const recording::Recording rec = recording::readRecording(o.folder);
+    const MetricsInput input = recording::metricsInput(rec);
+    MetricsDock dock;
+    dock.addSession("synthetic", sim::computeSessionMetrics(synthetic(2, 20.0, 4)), synthetic(2, 20.0, 4));
+    QVERIFY(!dock.reportButton()->isEnabled());  // not read from a recording: nothing to report on
+    dock.addSession("P07", sim::computeSessionMetrics(input), input, QString::fromStdString(o.folder));
+    QVERIFY(dock.reportButton()->isEnabled());
+    const QString pdf = dir.path() + "/report.pdf";
+    QString error;
+    QStringList notes;
+    QVERIFY2(dock.writeReport(pdf, {}, &error, &notes), qPrintable(error));
+    QVERIFY2(notes.isEmpty(), qPrintable(notes.join("; ")));
+    QFile f(pdf);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    QVERIFY(f.read(5) == "%PDF-");
+    dock.sessionList()->setCurrentRow(0);
+    QVERIFY(!dock.reportButton()->isEnabled());
+    QVERIFY(!dock.writeReport(dir.path() + "/other.pdf", {}, &error));
+    QVERIFY(error.contains("recording"));
   }
 };
 

@@ -170,6 +170,30 @@ class TestRecordingsDock : public QObject {
     QVERIFY(!dock->timeline()->isEnabled());
   }
 
+  void showsTheRemovedVolumeAtTheReplayTime() {
+    Workstation w;
+    QVERIFY(QTest::qWaitForWindowExposed(&w.window));
+    RecordingsDock* dock = w.dock;
+    Document* doc = w.window.document();
+    QVERIFY(!dock->removedVolumeButton()->isEnabled());
+    QVERIFY(!dock->showRemovedVolume());
+    QVERIFY2(dock->openRecording(rec_), qPrintable(dock->lastError()));
+    QVERIFY(dock->removedVolumeButton()->isEnabled());
+    dock->timeline()->setValue(4500);
+    QTest::mouseClick(dock->removedVolumeButton(), Qt::LeftButton);
+    QCOMPARE(doc->datasetCount(), 2);
+    const auto view = doc->activeDataset();
+    QVERIFY(QString::fromStdString(view->name).contains("removed volume at 4.5 s"));
+    // The removed labels hold exactly the voxels the replay removed by then.
+    const auto removed = recording::removedMaskAt(dock->model()->recording(), anatomy_->geometry(), 4.5);
+    const auto counts = view->segmentation->voxelCounts();
+    std::size_t n = 0;
+    for (uint8_t r : removed) n += r != 0;
+    QVERIFY(n > 0);
+    QCOMPARE(counts[0] + counts[1], n);  // Bone (removed), Facial nerve (removed)
+    QVERIFY(QString::fromStdString(view->segmentation->segments()[3].name) == "Intact anatomy");
+  }
+
   void choosesAmongSessions() {
     Workstation w;
     RecordingsDock* dock = w.dock;

@@ -88,6 +88,26 @@ class TestDrillSimulation : public QObject {
     QVERIFY(diamond < 0.5 * coarse && diamond > 0.2 * coarse);
   }
 
+  void aPausedDrillRemovesNothingAndResumes() {
+    // The instructor's pause: the switch stays off while drilling is asked for; the bone is still
+    // felt; after resuming the same push removes bone again.
+    auto block = test::makeBlock(12.0, 0.2);
+    DrillSimulation sim(*block);
+    sim.step(test::inputAt({-3.0, 6, 6}, {-1, 0, 0}, false));
+    DrillParameters p = sim.parameters();
+    p.paused = true;
+    sim.setParameters(p);
+    for (int t = 0; t < 300; ++t) sim.step(test::inputAt({1.0, 6, 6}, {-1, 0, 0}, true));
+    QVERIFY(!sim.state().drillOn);
+    QCOMPARE(sim.removedVolumeMm3(), 0.0);
+    QVERIFY(sim.state().force[0] < -0.1);  // the wall pushes back
+    p.paused = false;
+    sim.setParameters(p);
+    for (int t = 0; t < 300; ++t) sim.step(test::inputAt({1.0, 6, 6}, {-1, 0, 0}, true));
+    QVERIFY(sim.state().drillOn);
+    QVERIFY(sim.removedVolumeMm3() > 1.0);
+  }
+
   void forceAtAFlatWallPointsOutOfItAndFollowsTheSpring() {
     auto block = test::makeBlock(10.0, 0.2);
     DrillSimulation sim(*block);

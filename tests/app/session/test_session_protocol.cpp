@@ -161,6 +161,26 @@ class TestSessionProtocol : public QObject {
     QCOMPARE(t.topRight, QString("REC 1:15"));
     QCOMPARE(t.bottom, QString("WARNING: Near facial nerve"));
   }
+
+  void hudShowsTheNearestStructureAndTheInstructor() {
+    HudState s;
+    HudText t = hudText(s);
+    QVERIFY(t.distance.isEmpty());
+    QVERIFY(t.instructor.isEmpty());
+    s.nearest = "Facial_Nerve";
+    s.nearestMm = 0.6;
+    s.instructor = "Stop and irrigate";
+    t = hudText(s);
+    QCOMPARE(t.distance, QString("Facial_Nerve 0.6 mm"));
+    QCOMPARE(t.instructor, QString("Instructor: Stop and irrigate"));
+    // Inside the 1 mm margin red, far away green (render/CriticalDistanceRamp.h).
+    QVERIFY(t.distanceRgb[0] > 0.9 && t.distanceRgb[1] < 0.3);
+    s.nearestMm = 12.0;
+    t = hudText(s);
+    QVERIFY(t.distanceRgb[1] > 0.7 && t.distanceRgb[0] < 0.3);
+    s.nearestMm = -0.2;
+    QCOMPARE(hudText(s).distance, QString("Facial_Nerve inside"));
+  }
 };
 
 QTEST_GUILESS_MAIN(TestSessionProtocol)
