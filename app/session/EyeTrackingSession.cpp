@@ -60,6 +60,10 @@ bool EyeTrackingSession::start(const QString& url, QString* error) {
 
 void EyeTrackingSession::restart() {
   if (!tracker_) return;
+  // The new trial has a new clock: a calibration or validation running now is abandoned.
+  pass_ = Pass::None;
+  trackerCalibrated_ = false;
+  calibration_.cancel();
   tracker_->stop();
   lastState_ = eyetracking::TrackerState::Stopped;
   connectsSeen_ = 0;

@@ -389,6 +389,13 @@ void PupilTracker::stop() {
   if (!thread_.joinable()) return;
   stop_.store(true);
   thread_.join();
+  {
+    // A deliberate stop abandons a calibration (what was not sent yet is never sent).
+    std::lock_guard<std::mutex> lock(mutex_);
+    ++calibrationGeneration_;
+    calibrationSteps_.clear();
+    status_.calibration = CalibrationStatus{};
+  }
   setState(TrackerState::Stopped, "stopped");
 }
 

@@ -189,6 +189,25 @@ class TestPupilCalibration : public QObject {
     QVERIFY2(waitForCalibration(f, CalibrationState::Failed, 8000), f.calibration().message.c_str());
     QCOMPARE(f.calibration().failure, CalibrationFailure::NoAnswer);
   }
+
+  void aStopAbandonsTheCalibration() {
+    const int port = freePort();
+    PupilStandIn standIn(port);
+    QString error;
+    QVERIFY2(standIn.start(&error), qPrintable(error));
+    Fixture f;
+    QVERIFY(f.connect(port));
+    f.tracker->startCalibration({});
+    QTRY_VERIFY_WITH_TIMEOUT(standIn.lines("notify ").size() == 2, 3000);
+    f.tracker->stop();
+    QCOMPARE(f.calibration().state, CalibrationState::None);
+    f.tracker->start(f.clock);  // a new trial: nothing of the old calibration goes out
+    f.sendTarget(0);
+    f.tracker->stopCalibration();
+    QTRY_VERIFY_WITH_TIMEOUT(f.tracker->status().state == TrackerState::Connected, 8000);
+    QTest::qWait(300);  // asserts an absence
+    QCOMPARE(standIn.lines("notify ").size(), 2);
+  }
 };
 
 QTEST_GUILESS_MAIN(TestPupilCalibration)
