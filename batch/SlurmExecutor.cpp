@@ -2,6 +2,7 @@
 
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -78,14 +79,20 @@ std::string SlurmExecutor::submit(const std::string& script, std::size_t tasks, 
   return id;
 }
 
-// squeue lists an array's tasks while any is pending or running; then it lists nothing (or,
+// squeue -r lists an array's tasks, one a line, while any is pending or running; then nothing (or,
 // once the controller has forgotten the job, refuses the id).
 void SlurmExecutor::waitUntilGone() const {
   const auto pause = std::chrono::duration<double>(options_.pollSeconds);
   int failures = 0;
+  long lastLeft = -1;
   for (;;) {
-    const CommandResult r = runCommand({"squeue", "-h", "-j", jobId_, "-o", "%i %T"});
+    const CommandResult r = runCommand({"squeue", "-h", "-r", "-j", jobId_, "-o", "%i %T"});
     if (r.exitCode == 0 && r.out.find_first_not_of(" \n") == std::string::npos) return;
+    const long left = long(std::count(r.out.begin(), r.out.end(), '\n'));
+    if (r.exitCode == 0 && left != lastLeft && options_.progress) {
+      options_.progress("Slurm job " + jobId_ + ": " + std::to_string(left) + " task(s) pending or running");
+      lastLeft = left;
+    }
     if (r.exitCode != 0) {
       if (r.err.find("Invalid job id") != std::string::npos) return;
       // The controller may be briefly unreachable: give up only when it stays so.

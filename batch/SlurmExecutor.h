@@ -6,6 +6,7 @@
 // is polled until no task is left, and `scontrol show job` gives the final state of tasks that
 // wrote no exit code (cancelled, timed out, node failure). Without accounting (sacct has nothing)
 // that is all a cluster says, and it is enough.
+#include <functional>
 #include <string>
 
 #include "Executor.h"
@@ -18,6 +19,8 @@ struct SlurmOptions {
   int cpusPerTask = 1;
   std::string timeLimit;  // sbatch --time, "" : the partition's
   double pollSeconds = 1.0;
+  // Told whenever the number of tasks still pending or running changes (a line for a person).
+  std::function<void(const std::string&)> progress;
 };
 
 class SlurmExecutor : public Executor {

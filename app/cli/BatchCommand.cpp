@@ -80,6 +80,7 @@ int runBatchWith(const std::vector<std::string>& args, const std::string& cli) {
     run = std::make_unique<fivrs::batch::LocalExecutor>(cli, workers);
   } else {
     slurm.cli = cli;
+    slurm.progress = [](const std::string& line) { std::cerr << line << "\n"; };
     run = std::make_unique<fivrs::batch::SlurmExecutor>(slurm);
   }
   const fivrs::batch::BatchSummary summary = fivrs::batch::runBatch(jobs, *run, resume);
