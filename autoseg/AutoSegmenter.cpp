@@ -153,6 +153,7 @@ Result segmentWithAtlases(const Volume& target, const std::vector<Atlas>& atlase
     auto moving = itkimg::reframed<FloatImage>(atlasLevels.registration, place.orientation, place.atlasCentre, place.targetCentre);
     itkimg::RegistrationPlan plan;
     plan.deformable = options.deformable;
+    plan.log = options.log;
     auto transform = itkimg::registerAtlas(targetLevels.registration, moving, plan, atlas.name);
     const double r = itkimg::correlation(targetLevels.registration, itkimg::warpIntensity(moving, transform, targetLevels.registration));
     log(tag + ": registered, correlation " + fixed(r, 3) + ", " + fixed(secondsSince(ta), 1) + " s");

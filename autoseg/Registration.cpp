@@ -12,6 +12,9 @@
 #include <itkRegularStepGradientDescentOptimizerv4.h>
 #include <itkResampleImageFilter.h>
 
+#include <chrono>
+#include <cstdio>
+
 #include "AutosegTypes.h"
 
 namespace fivrs::autoseg::itkimg {
@@ -135,9 +138,18 @@ FieldTransform::Pointer demonsStage(FloatImage* target, FloatImage* atlas, Affin
 
 CompositeTransform::Pointer registerAtlas(FloatImage* target, FloatImage* atlas, const RegistrationPlan& plan,
                                           const std::string& atlasName) {
+  auto t0 = std::chrono::steady_clock::now();
+  auto done = [&](const char* stage) {
+    const auto now = std::chrono::steady_clock::now();
+    char line[96];
+    std::snprintf(line, sizeof line, "  %s %.1f s", stage, std::chrono::duration<double>(now - t0).count());
+    if (plan.log) plan.log(line);
+    t0 = now;
+  };
   auto rigid = Rigid::New();
   rigid->SetCenter(centreAbove(target, -500.0f, "the target"));
   linearStage<Rigid>(target, atlas, rigid, plan.rigidIterations, plan.samplingFraction, "rigid", atlasName);
+  done("rigid");
 
   auto affine = Affine::New();
   affine->SetCenter(rigid->GetCenter());
@@ -145,11 +157,15 @@ CompositeTransform::Pointer registerAtlas(FloatImage* target, FloatImage* atlas,
   affine->SetTranslation(rigid->GetTranslation());
   if (plan.affine)
     linearStage<Affine>(target, atlas, affine, plan.affineIterations, plan.samplingFraction, "affine", atlasName);
+  done("affine");
 
   auto composite = CompositeTransform::New();
   composite->AddTransform(affine);
   // CompositeTransform applies the last added first: target point -> demons field -> affine -> atlas.
-  if (plan.deformable) composite->AddTransform(demonsStage(target, atlas, affine, plan, atlasName));
+  if (plan.deformable) {
+    composite->AddTransform(demonsStage(target, atlas, affine, plan, atlasName));
+    done("demons");
+  }
   return composite;
 }
 

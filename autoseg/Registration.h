@@ -6,6 +6,8 @@
 // target by its axis orientation (AtlasFrame.h), so every stage starts at the identity.
 #include <itkCompositeTransform.h>
 
+#include <functional>
+
 #include "ItkImages.h"
 
 namespace fivrs::autoseg::itkimg {
@@ -22,7 +24,10 @@ struct RegistrationPlan {
   int demonsIterations[3] = {40, 30, 15};
   double demonsSigmaVoxels = 1.5;
   double demonsMaxStepVoxels = 2.0;
-  double samplingFraction = 0.25;  // of the fixed voxels the metric samples (random)
+  // Of the fixed voxels the rigid and affine metric samples (random): 0.1 of an 80^3 grid is
+  // ~50k points, plenty for 6 or 12 parameters (0.25 cost 2.5 times as long for the same result).
+  double samplingFraction = 0.1;
+  std::function<void(const std::string&)> log;  // one line per finished stage, with its seconds
 };
 
 // target -> atlas point mapping (ITK's fixed-to-moving direction). Throws AutosegError when the
