@@ -39,6 +39,9 @@ struct InputState {
   Pose pose;           // absolute pose, device workspace mm (haptic devices)
   double pedal = 0.0;  // 0..1; switch-only pedals report 0 or 1
   bool clutch = false;
+  // A camera button is held (a haptic stylus' button 2): the device's motion moves the view like a
+  // microscope instead of the drill, which holds meanwhile as with the clutch.
+  bool camera = false;
 };
 
 const char* deviceKindName(DeviceKind kind);

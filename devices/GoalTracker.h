@@ -18,6 +18,7 @@ class GoalTracker {
   void clearBounds() { bounds_.reset(); }
   // Rotation of the motion frame (x right, y up, z towards the viewer) into LPS.
   void setMotionFrame(const Quat& frame);
+  const Quat& motionFrame() const { return frame_; }
   void setWorkspace(const HapticWorkspace& workspace);
   const HapticWorkspace& workspace() const { return workspace_; }
 

@@ -81,6 +81,7 @@ void HapticServoDevice::poll() {
     buttons_ = s.buttons;
     mutableInput().pose = s.pose;
     mutableInput().clutch = (s.buttons & clutchMask_) != 0;
+    mutableInput().camera = (s.buttons & cameraMask_) != 0;
   } else if (stallTimeoutMs_ > 0 && sinceSample_.elapsed() > stallTimeoutMs_) {
     closeDevice();
     opened_ = false;

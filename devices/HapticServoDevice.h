@@ -41,8 +41,10 @@ class HapticServoDevice : public HapticDevice {
   bool reconnect(const QString& path) override;
   void markDisconnected(const QString& reason) override;
 
-  // Which stylus buttons clutch (bit 0 = button 1; default button 1). The others are in buttons().
+  // Which stylus buttons clutch (bit 0 = button 1; default button 1). All are in buttons().
   void setClutchButtonMask(uint32_t mask) { clutchMask_ = mask; }
+  // Which buttons move the camera instead of the drill (default button 2; 0: none).
+  void setCameraButtonMask(uint32_t mask) { cameraMask_ = mask; }
   uint32_t buttons() const { return buttons_; }  // as of the last poll()
   quint64 servoFrames() const { return frames_.load(std::memory_order_relaxed); }
   // The servo loop stopped on a fault that the next poll() reports (any thread).
@@ -90,6 +92,7 @@ class HapticServoDevice : public HapticDevice {
   std::atomic<double> maxForceN_{0.0};
   std::atomic<double> maxStiffness_{0.0};
   uint32_t clutchMask_ = 1;
+  uint32_t cameraMask_ = 2;
   uint32_t buttons_ = 0;
   int stallTimeoutMs_ = 500;
   QElapsedTimer sinceSample_;

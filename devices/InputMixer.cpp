@@ -230,14 +230,33 @@ void InputMixer::updateGoal(double dtS) {
     }
   }
   if (InputDevice* haptic = hapticDevice()) {
-    tracker_.follow(haptic->input().pose, clutch);
+    const InputState& in = haptic->input();
+    // The camera button holds the drill as the clutch does; the stylus then steers the view.
+    tracker_.follow(in.pose, clutch || in.camera);
+    if (in.camera) addStylusCameraMotion(in.pose, dtS, &camV, &camW);
+    else cameraStylus_.reset();
     hadHaptic_ = true;
   } else {
     if (hadHaptic_) tracker_.detachAbsolute();
     hadHaptic_ = false;
+    cameraStylus_.reset();
     if (!clutch) tracker_.integrate(v, w, axial, dtS);
   }
   if (norm(camV) > 0 || norm(camW) > 0) emit cameraMotion(camV, camW, dtS);
+}
+
+void InputMixer::addStylusCameraMotion(const Pose& devicePose, double dtS, Vec3* v, Vec3* w) {
+  // The stylus' motion since the last tick, mapped into the patient like the drill would be, then
+  // into the motion frame: velocities as the SpaceMouse's camera mode gives them.
+  const Pose now = tracker_.workspace().toPatient(devicePose);
+  if (cameraStylus_ && dtS > 0) {
+    const Quat toMotion = quatConjugate(tracker_.motionFrame());
+    const Vec3 dp = sub(now.position, cameraStylus_->position);
+    const Vec3 dr = quatToRotationVector(quatMultiply(now.rotation, quatConjugate(cameraStylus_->rotation)));
+    *v = add(*v, scale(sim::rotate(toMotion, dp), 1.0 / dtS));
+    *w = add(*w, scale(sim::rotate(toMotion, dr), 1.0 / dtS));
+  }
+  cameraStylus_ = now;
 }
 
 void InputMixer::publish() {

@@ -10,7 +10,8 @@
 //    held down all along, must be released and pressed again.
 // The goal pose follows the first connected haptic device (through the HapticWorkspace, with
 // clutch re-anchoring); without one it integrates the velocity devices (keyboard, SpaceMouse in
-// drill mode) in the motion frame. Any device's clutch holds the goal.
+// drill mode) in the motion frame. Any device's clutch holds the goal; the stylus' camera button
+// (button 2) holds it too, and the stylus' motion goes to cameraMotion instead.
 // The mixer is the single writer of the LatestValue. It runs on the thread that owns the devices
 // (the GUI thread); tick() is public so tests drive it without a timer.
 #include <QElapsedTimer>
@@ -19,6 +20,7 @@
 #include <QPointer>
 #include <QSet>
 #include <QTimer>
+#include <optional>
 #include <vector>
 
 #include "GoalTracker.h"
@@ -87,7 +89,8 @@ class InputMixer : public QObject {
   void commandDeviceLost(const QString& message);
   // The user asked for another burr; the app hands it to the simulation as a command.
   void burrChangeRequested(const fivrs::sim::Burr& burr);
-  // SpaceMouse in camera mode (motion frame; the app moves the 3D view's camera).
+  // SpaceMouse in camera mode, or a haptic stylus with its camera button held (motion frame; the
+  // app moves the 3D view's camera).
   void cameraMotion(const fivrs::Vec3& translationMmPerS, const fivrs::Vec3& rotationRadPerS, double dtS);
 
  private:
@@ -115,6 +118,7 @@ class InputMixer : public QObject {
   PedalReading readPedals() const;
   InputDevice* hapticDevice() const;
   void updateGoal(double dtS);
+  void addStylusCameraMotion(const Pose& devicePose, double dtS, Vec3* v, Vec3* w);
   void publish();
   void updateStatus();
 
@@ -137,6 +141,7 @@ class InputMixer : public QObject {
   bool hadPedal_ = false;
   bool hadHaptic_ = false;
   WorkspaceAnchor anchor_ = WorkspaceAnchor::Absolute;
+  std::optional<Pose> cameraStylus_;  // the stylus (patient frame) at the last camera tick
 };
 
 }  // namespace fivrs::devices

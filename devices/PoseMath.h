@@ -23,6 +23,15 @@ inline sim::Quat quatNormalized(const sim::Quat& q) {
   if (!(n > 1e-12) || !std::isfinite(n)) return {0, 0, 0, 1};
   return sim::fromGlm(g / n);
 }
+// The rotation vector (axis times angle, radians, the shorter way round) of a unit quaternion.
+inline Vec3 quatToRotationVector(const sim::Quat& q) {
+  glm::dquat g = glm::normalize(sim::toGlm(q));
+  if (g.w < 0) g = -g;
+  const double s = std::sqrt(g.x * g.x + g.y * g.y + g.z * g.z);
+  if (s < 1e-15) return {0, 0, 0};
+  const double angle = 2.0 * std::atan2(s, g.w);
+  return {g.x / s * angle, g.y / s * angle, g.z / s * angle};
+}
 // The rotation by |v| radians about v.
 inline sim::Quat quatFromRotationVector(const Vec3& v) {
   const glm::dvec3 g = sim::toGlm(v);

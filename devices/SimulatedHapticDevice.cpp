@@ -19,6 +19,11 @@ void SimulatedHapticDevice::setClutch(bool held) {
   if (isConnected()) mutableInput().clutch = held;
 }
 
+void SimulatedHapticDevice::setCameraButton(bool held) {
+  camera_ = held;
+  if (isConnected()) mutableInput().camera = held;
+}
+
 void SimulatedHapticDevice::setScript(Script script, bool realTime) {
   script_ = std::move(script);
   realTime_ = realTime;
@@ -57,6 +62,7 @@ void SimulatedHapticDevice::plugIn() {
   // Levels first: the mixer reads them while handling connectionChanged.
   mutableInput().pose = stylus_;
   mutableInput().clutch = clutch_;
+  mutableInput().camera = camera_;
   setConnection(ConnectionState::Connected);
 }
 

@@ -20,6 +20,7 @@ class SimulatedHapticDevice : public HapticDevice {
 
   void setStylusPose(const Pose& pose);
   void setClutch(bool held);
+  void setCameraButton(bool held);
   void pressButton(DeviceAction action) { requestAction(action); }
   // The stylus follows script(t). realTime: t advances with the wall clock on every poll();
   // otherwise only advance() moves it (deterministic tests).
@@ -53,6 +54,7 @@ class SimulatedHapticDevice : public HapticDevice {
   double scriptTimeS_ = 0.0;
   Pose stylus_;
   bool clutch_ = false;
+  bool camera_ = false;
   std::atomic<double> maxForceN_{3.3};  // a Touch/Omni class device
   double maxStiffness_ = 1.0;           // N/mm
   mutable std::mutex forceMutex_;

@@ -57,6 +57,9 @@ class TestDrillSessionHaptic : public QObject {
     fivrs_standin_hd_set_trajectory(path.data(), int(path.size()));
     auto touch = devices::OpenHapticsDevice::open(QStringLiteral(FIVRS_STANDIN_HD), &error);
     QVERIFY2(touch, qPrintable(error));
+    // A machine busy linking must not look like a stalled servo loop (test_devices_haptic_backends
+    // covers the stall).
+    touch->setStallTimeoutMs(10000);
     session.mixer()->addDevice(touch.get());
     session.setHapticDevice(touch.get());
     QCOMPARE(session.parameters().maxForceN, touch->maxForceN());  // capped to the Touch's 3.3 N
@@ -67,7 +70,12 @@ class TestDrillSessionHaptic : public QObject {
     QSignalSpy log(&session, &DrillSession::eventLogged);
 
     // The bone pushes the burr up: patient +z, which is the Touch's +y.
-    QTRY_VERIFY_WITH_TIMEOUT(lastForce()[1] > 0.3, 5000);
+    QTRY_VERIFY2_WITH_TIMEOUT(lastForce()[1] > 0.3,
+                              qPrintable(QStringLiteral("force %1 %2 %3, device %4 %5")
+                                             .arg(lastForce()[0]).arg(lastForce()[1]).arg(lastForce()[2])
+                                             .arg(QString::fromUtf8(devices::connectionStateName(touch->connectionState())),
+                                                  touch->statusMessage())),
+                              10000);
     const Vec3 f = lastForce();
     QVERIFY2(std::abs(f[0]) < 0.2 * f[1] && std::abs(f[2]) < 0.2 * f[1],
              qPrintable(QStringLiteral("%1 %2 %3").arg(f[0]).arg(f[1]).arg(f[2])));

@@ -1,6 +1,7 @@
 // The haptic workspace mapping: device frame to patient frame and the force back, the vendors'
 // default frames, saving and loading (and a bad saved value is a sentence), and the mixer telling
 // a haptic device the rotation its forces need.
+#include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QtTest>
 #include <cmath>
@@ -144,6 +145,48 @@ class TestDevicesHapticWorkspace : public QObject {
     stylus.setStylusPose(sim::Pose::fromTipAndAxis({102, -39, 80}, {0, 0, 1}));  // 2 mm right
     mixer.tick(0.004);
     QVERIFY(near(out.read().goal.position, {-18, 0, 0}, 1e-9));
+  }
+
+  // Stylus button 2: the drill holds and the stylus steers the camera (motion-frame velocities,
+  // as the SpaceMouse's camera mode); on release the drill continues from where it held.
+  void cameraButtonSteersTheViewAndHoldsTheDrill() {
+    sim::LatestValue<sim::DrillInput> out;
+    InputMixer mixer(&out);
+    SimulatedHapticDevice stylus;
+    mixer.addDevice(&stylus);
+    HapticWorkspace w;
+    w.scale = 2.0;
+    mixer.setHapticWorkspace(w);
+    // The camera looks along LPS: screen-right is patient +y (a quarter turn about z).
+    mixer.setMotionFrame(quatFromRotationVector({0, 0, M_PI / 2}));
+    stylus.setStylusPose(sim::Pose::fromTipAndAxis({1, 0, 0}, {0, 0, 1}));
+    mixer.tick(0.01);
+    const Vec3 held = out.read().goal.position;
+    QVERIFY(near(held, {2, 0, 0}, 1e-9));
+    QSignalSpy camera(&mixer, &InputMixer::cameraMotion);
+    stylus.setCameraButton(true);
+    mixer.tick(0.01);  // the press: the reference pose
+    stylus.setStylusPose(sim::Pose::fromTipAndAxis({1, 0.5, 0}, {0, 0, 1}));  // 1 mm patient +y in 10 ms
+    mixer.tick(0.01);
+    QVERIFY(near(out.read().goal.position, held, 1e-9));  // the drill holds
+    QVERIFY(!out.read().clutch);                          // and it is not a clutch for the recording
+    QCOMPARE(camera.count(), 1);
+    QVERIFY2(near(camera.at(0).at(0).value<Vec3>(), {100, 0, 0}, 1e-6), "100 mm/s to the screen's right");
+    QVERIFY(near(camera.at(0).at(1).value<Vec3>(), {0, 0, 0}, 1e-9));
+    QCOMPARE(camera.at(0).at(2).toDouble(), 0.01);
+    // A twist about patient z (the motion frame's z too: the frame turns about z) turns the view.
+    stylus.setStylusPose({{1, 0.5, 0}, quatFromRotationVector({0, 0, 0.02})});
+    mixer.tick(0.01);
+    QCOMPARE(camera.count(), 2);
+    QVERIFY(near(camera.at(1).at(1).value<Vec3>(), {0, 0, 2.0}, 1e-6));  // 2 rad/s about the view axis
+    stylus.setCameraButton(false);
+    stylus.setStylusPose(sim::Pose::fromTipAndAxis({1.5, 0.5, 0}, {0, 0, 1}));
+    mixer.tick(0.01);
+    QCOMPARE(camera.count(), 2);
+    QVERIFY(near(out.read().goal.position, held, 1e-9));  // re-anchored on release
+    stylus.setStylusPose(sim::Pose::fromTipAndAxis({2.0, 0.5, 0}, {0, 0, 1}));
+    mixer.tick(0.01);
+    QVERIFY(near(out.read().goal.position, add(held, {1, 0, 0}), 1e-9));
   }
 };
 
