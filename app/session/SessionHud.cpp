@@ -63,9 +63,10 @@ SessionHud::SessionHud(vtkRenderer* renderer, double scale, double inset) {
   topRight_ = makeText(renderer, hi, hi, VTK_TEXT_RIGHT, VTK_TEXT_TOP, red, size);
   bottom_ = makeText(renderer, 0.5, lo + 0.06, VTK_TEXT_CENTERED, VTK_TEXT_BOTTOM, red, int(std::lround(22 * scale)));
   status_ = makeText(renderer, 0.5, lo, VTK_TEXT_CENTERED, VTK_TEXT_BOTTOM, amber, size);
-  distance_ = makeText(renderer, 0.5, hi, VTK_TEXT_CENTERED, VTK_TEXT_TOP, white, size);
+  // Below the corners' two lines: in a headset's eye the corners come close to the centre.
+  distance_ = makeText(renderer, 0.5, hi - 0.1, VTK_TEXT_CENTERED, VTK_TEXT_TOP, white, size);
   const double cyan[3] = {0.5, 0.9, 1.0};
-  instructor_ = makeText(renderer, 0.5, hi - 0.07, VTK_TEXT_CENTERED, VTK_TEXT_TOP, cyan, size);
+  instructor_ = makeText(renderer, 0.5, hi - 0.16, VTK_TEXT_CENTERED, VTK_TEXT_TOP, cyan, size);
 }
 
 SessionHud::~SessionHud() = default;

@@ -93,6 +93,28 @@ class TestSessionInstructor : public QObject {
     s.stop();
     QVERIFY(waitFor([&] { return s.state() == State::Ended; }, 15000));
   }
+
+  void inAHeadsetTheMirrorIsTheLeftEyeBeforeTheLensWarp() {
+    SessionSupervisor s;
+    s.setExecutable(FIVRS_SESSION_BIN);
+    InstructorPanel panel(&s);
+    QSignalSpy frames(&s, &SessionSupervisor::mirrorFrame);
+    fivrs::session::SessionOptions o;
+    o.anatomy = "demo:temporal-bone";
+    o.output = fivrs::session::Output::Hmd;
+    QString error;
+    QVERIFY2(s.start(o, &error), qPrintable(error));
+    QVERIFY(waitFor([&] { return frames.count() >= 2; }, 60000));
+    const QImage eye = frames.last()[0].value<QImage>();
+    // One eye at the Vive Pro panel's aspect (1440x1600: taller than wide), not the side-by-side
+    // frame (twice as wide as tall); unwarped, so its corners show the view, not the black of the
+    // lens mask.
+    QVERIFY2(eye.height() > eye.width(), qPrintable(QString("%1x%2").arg(eye.width()).arg(eye.height())));
+    QVERIFY(qGray(eye.pixel(1, 1)) > 10);
+    if (qEnvironmentVariableIsSet("FIVRS_SAVE_MIRROR")) eye.save(qEnvironmentVariable("FIVRS_SAVE_MIRROR") + ".hmd.png");
+    s.stop();  // a headset frame takes seconds on llvmpipe: the session may be killed after the grace time
+    QVERIFY(waitFor([&] { return !s.running(); }, 30000));
+  }
 };
 
 FIVRS_GUI_TEST_MAIN(TestSessionInstructor)
