@@ -168,6 +168,27 @@ class TestDevicesHapticBackends : public QObject {
     QVERIFY(near(out.read().goal.position, add(ws.toPatient(path.back()).position, anchorOffset)));
   }
 
+  void buttonOneClutchesButtonTwoMovesTheCamera_data() { addBackends(); }
+  void buttonOneClutchesButtonTwoMovesTheCamera() {
+    QFETCH(int, backend);
+    const StandIn& s = standIn(backend);
+    const FivrsStandInSample samples[] = {sampleOf({}, 0u), sampleOf({}, 1u), sampleOf({}, 2u), sampleOf({}, 3u)};
+    s.setTrajectory(samples, 4);
+    s.setStepped(1);
+    QString error;
+    auto device = s.open(s.library, &error);
+    QVERIFY2(device, qPrintable(error));
+    device->setStallTimeoutMs(0);
+    const bool expected[4][2] = {{false, false}, {true, false}, {false, true}, {true, true}};
+    for (int i = 0; i < 4; ++i) {
+      QVERIFY(s.step(1));
+      device->poll();
+      QCOMPARE(device->buttons(), uint32_t(i));
+      QCOMPARE(device->input().clutch, expected[i][0]);
+      QCOMPARE(device->input().camera, expected[i][1]);
+    }
+  }
+
   void forcesArriveInTheDeviceFrameWithinTheMaximum_data() { addBackends(); }
   void forcesArriveInTheDeviceFrameWithinTheMaximum() {
     QFETCH(int, backend);
