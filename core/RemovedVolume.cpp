@@ -87,4 +87,15 @@ std::shared_ptr<Dataset> removedVolumeView(const Dataset& anatomy, const std::ve
   return view;
 }
 
+VoxelBox removedExtent(const std::vector<uint8_t>& removed, const ImageGeometry& g) {
+  VoxelBox box;  // empty
+  const Index3& d = g.dims;
+  std::size_t v = 0;
+  for (int k = 0; k < d[2]; ++k)
+    for (int j = 0; j < d[1]; ++j)
+      for (int i = 0; i < d[0]; ++i, ++v)
+        if (v < removed.size() && removed[v]) box.merge(VoxelBox{{i, j, k}, {i, j, k}});
+  return box;
+}
+
 }  // namespace fivrs

@@ -20,8 +20,8 @@
 namespace fivrs {
 
 struct RemovedVolumeStyle {
-  double intactOpacity = 0.08;
-  double intactCriticalOpacity = 0.5;
+  double intactOpacity = 0.06;
+  double intactCriticalOpacity = 0.3;
   Color intactColor{0.75, 0.75, 0.75};
   Color violationColor{1.0, 0.1, 0.1};
 };
@@ -31,5 +31,9 @@ struct RemovedVolumeStyle {
 // segments, or more segments than one 8-bit layer can label twice (over 126 critical ones).
 std::shared_ptr<Dataset> removedVolumeView(const Dataset& anatomy, const std::vector<uint8_t>& removed,
                                            const RemovedVolumeStyle& style = {});
+
+// The index box of the removed voxels (empty when nothing was removed): where a picture of the
+// removed volume should look.
+VoxelBox removedExtent(const std::vector<uint8_t>& removed, const ImageGeometry& geometry);
 
 }  // namespace fivrs

@@ -4,6 +4,9 @@
 #include <iostream>
 #include <optional>
 
+#include <QFileInfo>
+#include <QImage>
+
 #include <vtkCamera.h>
 #include <vtkRenderer.h>
 
@@ -167,10 +170,17 @@ int runRender(const std::vector<std::string>& args) {
   Options o;
   if (const std::string error = parse(args, &o); !error.empty()) return fail(error);
   if (o.removed) {
-    o.settings.mode = fivrs::RenderMode::Labels;
-    // The removed voxels lie inside the (faint) intact anatomy, which would shade them all.
-    if (!o.shadowsGiven) o.settings.shadows = false;
-    return renderDataset(fivrs::report::removedVolumeOf(fivrs::recording::readRecording(o.path), o.anatomy), o);
+    const fivrs::report::RemovedView view =
+        fivrs::report::removedVolumeOf(fivrs::recording::readRecording(o.path), o.anatomy);
+    std::vector<fivrs::RgbImage> images;
+    std::string why;
+    if (!fivrs::report::renderViews(view, o.width, o.height, {{o.azimuth, o.elevation}}, &images, &why, o.settings,
+                                    o.shadowsGiven && o.settings.shadows))
+      return fail("render needs OpenGL on X: " + why);
+    QImage(images[0].rgb.data(), images[0].width, images[0].height, images[0].width * 3, QImage::Format_RGB888)
+        .save(QString::fromStdString(o.out));
+    if (!QFileInfo(QString::fromStdString(o.out)).isFile()) return fail("cannot write " + o.out);
+    return 0;
   }
   fivrs::LoadOptions load;
   load.seriesUid = o.seriesUid;

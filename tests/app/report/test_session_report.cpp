@@ -116,7 +116,8 @@ class TestSessionReport : public QObject {
 
   void removedVolumeViewLabelsRemovedAndIntactVoxels() {
     const recording::Recording rec = recording::readRecording(recording_.toStdString());
-    const auto view = report::removedVolumeOf(rec);
+    const report::RemovedView removedView = report::removedVolumeOf(rec);
+    const auto& view = removedView.dataset;
     const auto& segs = view->segmentation->segments();
     // Bone (removed), Facial nerve (removed), Facial nerve (intact), Intact anatomy.
     QCOMPARE(segs.size(), std::size_t(4));
@@ -127,6 +128,10 @@ class TestSessionReport : public QObject {
     std::size_t removedCount = 0;
     for (uint8_t r : removed) removedCount += r != 0;
     QVERIFY(removedCount > 100);
+    // The pictures look at the removed voxels: their box, on the stroke through the block's face.
+    QVERIFY(!removedView.removed.empty());
+    QCOMPARE(removedView.removed.lo[0], 0);
+    QVERIFY(removedView.removed.hi[0] < anatomy->geometry().dims[0] - 1);
     QCOMPARE(counts.size(), std::size_t(4));  // per segment, in table order
     QCOMPARE(counts[0] + counts[1], removedCount);
     QCOMPARE(counts[0] + counts[1] + counts[2] + counts[3], anatomy->geometry().voxelCount());
