@@ -95,6 +95,7 @@ void EyeTrackingSession::calibrate() {
   pass_ = Pass::Calibration;
   trackerCalibrated_ = false;
   referencesQueued_ = 0;
+  referencesSentFor_ = 0;
   calibration_.start(t, fovDeg_, aspect_);
   // The view the targets are shown in, as normalised positions of a 1000 px high frame at the
   // eye view's aspect (hmd-eyes sends 1000 x 1000; the aspect keeps Pupil's fit isotropic).
@@ -230,11 +231,14 @@ void EyeTrackingSession::poll(double verticalFovDeg, double aspect) {
   for (const sim::PupilSample& p : batch_.pupil) calibration_.addPupil(p);
 
   const double t = now();
-  const int shown = calibration_.phase() == CalibrationSequence::Phase::Target ? calibration_.targetIndex() : -1;
   if (calibration_.advance(t)) {
     if (pass_ == Pass::Calibration) {
-      if (shown >= 0) sendReferences(shown);
-      if (calibration_.phase() == CalibrationSequence::Phase::Done) finishCalibrationPass(t);
+      // Every target whose time is over, also those a slow frame skipped past.
+      const bool done = calibration_.phase() == CalibrationSequence::Phase::Done;
+      const int over = done ? calibration_.targetCount()
+                            : calibration_.phase() == CalibrationSequence::Phase::Target ? calibration_.targetIndex() : 0;
+      while (referencesSentFor_ < over) sendReferences(referencesSentFor_++);
+      if (done) finishCalibrationPass(t);
     } else if (pass_ == Pass::Validation && calibration_.phase() == CalibrationSequence::Phase::Done) {
       reportValidation();
     }

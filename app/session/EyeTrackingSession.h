@@ -85,6 +85,7 @@ class EyeTrackingSession : public QObject {
   Pass pass_ = Pass::None;
   bool trackerCalibrated_ = false;  // this validation follows the tracker's own calibration
   int referencesQueued_ = 0;        // reference points handed to the tracker in this calibration
+  int referencesSentFor_ = 0;       // targets whose reference points went out
   QString failure_;                 // the last calibration failure, shown for a while
   double failureUntil_ = -1;
   bool calibrationWanted_ = false, resultKnown_ = false;

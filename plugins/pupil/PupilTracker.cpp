@@ -486,10 +486,10 @@ void PupilTracker::run() {
         session.close();
         if (stop_.load()) break;
         {
-          // Pupil Capture lost what it was sent (or is gone): this calibration cannot finish.
+          // Pupil Capture lost what it was still being sent (or is gone): this calibration cannot
+          // finish. One that was all sent (Computing) may have been fitted: its result is unknown.
           std::lock_guard<std::mutex> lock(mutex_);
-          const CalibrationState c = status_.calibration.state;
-          if (c == CalibrationState::Running || c == CalibrationState::Computing)
+          if (status_.calibration.state == CalibrationState::Running)
             failCalibrationLocked(CalibrationFailure::NoAnswer, "lost Pupil Capture during the calibration (" + session.error + "); calibrate again when it is back");
         }
         setState(TrackerState::Reconnecting, "lost Pupil Capture at " + endpoint_ + " (" + session.error +
