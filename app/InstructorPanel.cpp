@@ -96,15 +96,16 @@ void InstructorPanel::applyMirror() {
   }
 }
 
-void InstructorPanel::onFrame(const QImage& frame, qint64) {
+void InstructorPanel::onFrame(const QImage& frame, qint64, qint64 delayMs) {
   if (!mirroring_) return;
   ++framesShown_;
+  delayMs_ = delayMs;
   view_->setPixmap(QPixmap::fromImage(frame).scaled(view_->size(), Qt::KeepAspectRatio, Qt::SmoothTransformation));
 }
 
 void InstructorPanel::onStatus() {
   const SessionSupervisor::Status& s = supervisor_->status();
-  QString text = mirroring_ ? tr("Mirror: %1 frames/s").arg(s.mirrorHz, 0, 'f', 1) : QString();
+  QString text = mirroring_ ? tr("Mirror: %1 frames/s, %2 ms behind").arg(s.mirrorHz, 0, 'f', 1).arg(delayMs_) : QString();
   if (s.paused) text += (text.isEmpty() ? "" : "  ") + tr("Drilling paused");
   if (!s.instructorMessage.isEmpty()) text += (text.isEmpty() ? "" : "  ") + tr("Shown: \"%1\"").arg(s.instructorMessage);
   info_->setText(text);

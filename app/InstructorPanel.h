@@ -27,10 +27,11 @@ class InstructorPanel : public QWidget {
   QPushButton* sendButton() const { return send_; }
   QPushButton* pauseButton() const { return pause_; }
   qint64 framesShown() const { return framesShown_; }
+  qint64 lastDelayMs() const { return delayMs_; }
 
  private:
   void onRunningChanged();
-  void onFrame(const QImage& frame, qint64 seq);
+  void onFrame(const QImage& frame, qint64 seq, qint64 delayMs);
   void onStatus();
   void applyMirror();
 
@@ -42,6 +43,7 @@ class InstructorPanel : public QWidget {
   QPushButton* send_;
   QPushButton* pause_;
   qint64 framesShown_ = 0;
+  qint64 delayMs_ = 0;  // of the last frame shown: from the session's copy to here
   bool mirroring_ = false;
 };
 

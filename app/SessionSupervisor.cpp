@@ -1,6 +1,7 @@
 #include "SessionSupervisor.h"
 
 #include <QCoreApplication>
+#include <QDateTime>
 #include <QDir>
 #include <QImage>
 #include <QFileInfo>
@@ -334,7 +335,7 @@ void SessionSupervisor::readMirrorFrame() {
   if (!mirror_->read(&image)) return;
   const QImage frame(reinterpret_cast<const uchar*>(image.rgb.constData()), image.width, image.height, image.width * 3,
                      QImage::Format_RGB888);
-  emit mirrorFrame(frame.copy(), qint64(image.seq));
+  emit mirrorFrame(frame.copy(), qint64(image.seq), QDateTime::currentMSecsSinceEpoch() - image.wallMs);
 }
 
 }  // namespace fivrs

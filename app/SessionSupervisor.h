@@ -105,8 +105,9 @@ class SessionSupervisor : public QObject {
   void commandReplied(int id, bool ok, const QString& message);
   // After a session ended by itself, crashed or hung: its recording files were checked.
   void recordingChecked(int readable, int total, const QString& summary);
-  // A mirror frame arrived (seq counts the session's frames: gaps are frames this side skipped).
-  void mirrorFrame(const QImage& frame, qint64 seq);
+  // A mirror frame arrived (seq counts the session's frames: gaps are frames this side skipped),
+  // delayMs after the session took it.
+  void mirrorFrame(const QImage& frame, qint64 seq, qint64 delayMs);
 
  private:
   void setState(State s);

@@ -1,5 +1,7 @@
 #include "MirrorFrame.h"
 
+#include <QDateTime>
+
 #include <cstring>
 
 namespace fivrs::session {
@@ -15,8 +17,9 @@ struct Header {
   uint64_t seq = 0;
   int32_t width = 0, height = 0;
   double timeS = 0;
+  int64_t wallMs = 0;
 };
-static_assert(sizeof(Header) == 32);
+static_assert(sizeof(Header) == 40);
 
 }  // namespace
 
@@ -52,6 +55,7 @@ bool MirrorWriter::write(int width, int height, const uchar* rgb, int bytesPerLi
   h.width = width;
   h.height = height;
   h.timeS = timeS;
+  h.wallMs = QDateTime::currentMSecsSinceEpoch();
   std::memcpy(base, &h, sizeof h);
   memory_.unlock();
   return true;
@@ -87,6 +91,7 @@ bool MirrorReader::read(MirrorImage* out) {
     out->height = h.height;
     out->seq = h.seq;
     out->timeS = h.timeS;
+    out->wallMs = h.wallMs;
     out->rgb = QByteArray(base + sizeof(Header), int(bytes));
   }
   memory_.unlock();

@@ -5,6 +5,7 @@
 // header and one RGB888 frame; writer and reader take the segment's lock for the copy only, so
 // neither waits for the other longer than a memcpy of the frame.
 #include <QByteArray>
+#include <QtGlobal>
 #include <QSharedMemory>
 #include <QString>
 
@@ -17,6 +18,8 @@ struct MirrorImage {
   QByteArray rgb;     // width * height * 3 bytes, top row first
   uint64_t seq = 0;   // frames written so far, from 1
   double timeS = 0;   // the session's clock when the frame was taken
+  qint64 wallMs = 0;  // and the wall clock (ms since the epoch): the same machine's, so the
+                      // reader's own clock gives the mirror's delay
 };
 
 // The session's side.

@@ -1,7 +1,10 @@
 // The instructor's mirror transport (app/session/MirrorFrame.h): frames written by the session
 // read back whole through the shared memory, the newest one wins, a frame larger than the
 // segment is refused, and a reader of a segment that holds no frame yet gets none.
+#include <QDateTime>
 #include <QtTest>
+
+#include <cstdlib>
 
 #include <vector>
 
@@ -41,6 +44,8 @@ class TestMirrorFrame : public QObject {
     QCOMPARE(image.width, 64);
     QCOMPARE(image.height, 48);
     QCOMPARE(image.timeS, 2.0);
+    // Stamped with the wall clock when written (the reader's delay is measured against it).
+    QVERIFY(std::abs(QDateTime::currentMSecsSinceEpoch() - image.wallMs) < 5000);
     QCOMPARE(image.rgb, QByteArray(reinterpret_cast<const char*>(b.data()), int(b.size())));
 
     QVERIFY(writer.write(40, 30, a.data(), 40 * 3 + 8, 3.0));

@@ -64,6 +64,9 @@ class TestSessionInstructor : public QObject {
     QVERIFY2(distinctColours(frame) > 50, qPrintable(QString::number(distinctColours(frame))));
     QVERIFY(frames.last()[1].toLongLong() > frames.first()[1].toLongLong());
     QVERIFY(panel.framesShown() >= 3);
+    // The delay from the session's copy to here: reported, not judged (a timing of this machine).
+    qInfo("mirror delay of the last frame: %lld ms", frames.last()[2].toLongLong());
+    QVERIFY(frames.last()[2].toLongLong() >= 0);
     QVERIFY(!panel.mirrorView()->pixmap().isNull());
 
     // Heartbeats (and so the status) wait while the session renders a frame on a loaded CPU:
