@@ -38,7 +38,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(PNG REQUIRED)
 fivrs_add_fuzzer(fuzz_adf_yaml
   SOURCES fuzz_adf_yaml.cpp ${FIVRS_SOURCE_DIR}/io/adf/AdfStorage.cpp ${FIVRS_SOURCE_DIR}/io/adf/ColorTable.cpp
-          ${FIVRS_SOURCE_DIR}/io/adf/PngRgba.cpp ${FIVRS_SOURCE_DIR}/io/common/MemoryGuard.cpp
+          ${FIVRS_SOURCE_DIR}/io/adf/StackColors.cpp ${FIVRS_SOURCE_DIR}/io/adf/PngRgba.cpp ${FIVRS_SOURCE_DIR}/io/common/MemoryGuard.cpp
   MODULES fivrs_io_adf fivrs_io_common
   LIBS fivrs_core yaml-cpp nlohmann_json::nlohmann_json PNG::PNG)
 
