@@ -1,5 +1,7 @@
 #include "CriticalProximity.h"
 
+#include "CriticalDistanceField.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -20,16 +22,7 @@ CriticalProximity::CriticalProximity(const MaterialGrid& grid) : grid_(grid) {
   // Only a structure's surface voxels: from outside it, the nearest voxel of a structure is
   // always on its surface, and a nerve has three times fewer of those than voxels.
   auto listed = [&](int i, int j, int k) {
-    const std::size_t v = grid.geometry().linearIndex(i, j, k);
-    if (!critical[codes[v]]) return false;
-    const uint8_t code = codes[v];
-    const int step[3] = {1, d[0], d[0] * d[1]};
-    const int at[3] = {i, j, k};
-    for (int a = 0; a < 3; ++a) {
-      if (at[a] == 0 || at[a] == d[a] - 1) return true;
-      if (codes[v - step[a]] != code || codes[v + step[a]] != code) return true;
-    }
-    return false;
+    return critical[codes[grid.geometry().linearIndex(i, j, k)]] && onSegmentSurface(codes, d, i, j, k);
   };
   brickStart_.assign(bricks + 1, 0);
   for (int k = 0; k < d[2]; ++k)
