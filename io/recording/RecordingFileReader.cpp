@@ -13,6 +13,25 @@ namespace fivrs::recording {
 
 namespace {
 
+// `n` strings of a string dataset or attribute, fixed-length or variable-length (h5py writes
+// either); `read(memType, buffer)` reads all of them into the buffer.
+template <typename Read>
+std::vector<std::string> readStrings(const H5::StrType& fileType, std::size_t n, const H5::DataSpace& space, Read read) {
+  if (fileType.isVariableStr()) {
+    std::vector<char*> raw(n, nullptr);
+    H5::StrType memType(H5::PredType::C_S1, H5T_VARIABLE);
+    read(memType, raw.data());
+    std::vector<std::string> out;
+    for (char* s : raw) out.emplace_back(s ? s : "");
+    H5::DataSet::vlenReclaim(raw.data(), memType, space);
+    return out;
+  }
+  const std::size_t bytes = fileType.getSize();
+  std::vector<char> raw(n * bytes);
+  read(fixedStringType(bytes), raw.data());
+  return splitFixed(raw, bytes, n);
+}
+
 // The datasets of one group, checked for shape and read whole. Lengths may differ only in a file
 // cut by a kill; rows() is the shortest.
 class GroupReader {
@@ -37,22 +56,10 @@ class GroupReader {
   std::vector<std::string> strings(const char* name) {
     H5::DataSet d = open(name, 0);
     if (d.getTypeClass() != H5T_STRING) throw error(where(name) + " is not a string dataset");
-    const H5::StrType fileType = d.getStrType();
     const auto n = static_cast<std::size_t>(lastRows_);
     if (n == 0) return {};
-    if (fileType.isVariableStr()) {
-      std::vector<char*> raw(n, nullptr);
-      H5::StrType memType(H5::PredType::C_S1, H5T_VARIABLE);
-      d.read(raw.data(), memType);
-      std::vector<std::string> out;
-      for (char* s : raw) out.emplace_back(s ? s : "");
-      H5::DataSet::vlenReclaim(raw.data(), memType, d.getSpace());
-      return out;
-    }
-    const std::size_t bytes = fileType.getSize();
-    std::vector<char> raw(n * bytes);
-    d.read(raw.data(), fixedStringType(bytes));
-    return splitFixed(raw, bytes, n);
+    return readStrings(d.getStrType(), n, d.getSpace(),
+                       [&](const H5::DataType& memType, void* buffer) { d.read(buffer, memType); });
   }
 
   std::size_t rows() const { return static_cast<std::size_t>(rows_); }
@@ -199,20 +206,8 @@ std::vector<std::string> structureNames(const H5::H5File& f, const std::string& 
     throw std::runtime_error(path + ": " + kCriticalDistanceGroup + " has a `segments` attribute that is not a list of names");
   hsize_t n = 0;
   space.getSimpleExtentDims(&n);
-  const H5::StrType type = a.getStrType();
-  if (type.isVariableStr()) {
-    std::vector<char*> raw(n, nullptr);
-    H5::StrType memType(H5::PredType::C_S1, H5T_VARIABLE);
-    a.read(memType, raw.data());
-    std::vector<std::string> names;
-    for (char* c : raw) names.emplace_back(c ? c : "");
-    H5::DataSet::vlenReclaim(raw.data(), memType, space);
-    return names;
-  }
-  const std::size_t bytes = type.getSize();
-  std::vector<char> raw(n * bytes);
-  a.read(fixedStringType(bytes), raw.data());
-  return splitFixed(raw, bytes, n);
+  return readStrings(a.getStrType(), std::size_t(n), space,
+                     [&](const H5::DataType& memType, void* buffer) { a.read(memType, buffer); });
 }
 
 // critical_distance, when the recording has it (older ones do not). Files of one session share
