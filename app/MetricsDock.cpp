@@ -22,6 +22,7 @@
 #include <functional>
 
 #include "app/report/SessionReport.h"
+#include "sim/metrics/ScalarMetrics.h"
 
 namespace fivrs {
 
@@ -64,19 +65,18 @@ struct SummaryRow {
 
 std::vector<SummaryRow> summaryRows(const std::vector<MetricsSession>& sessions) {
   using M = sim::SessionMetrics;
-  std::vector<SummaryRow> rows{
-      {QObject::tr("Procedure time (s)"), [](const M& m) { return fixed(m.procedureTimeS, 1); }},
-      {QObject::tr("Drilling time (s)"), [](const M& m) { return fixed(m.drillingTimeS, 1); }},
-      {QObject::tr("Path length (mm)"), [](const M& m) { return fixed(m.pathLengthMm, 1); }},
-      {QObject::tr("Mean velocity (mm/s)"), [](const M& m) { return fixed(m.meanVelocityMmS, 2); }},
-      {QObject::tr("Mean acceleration (mm/s²)"), [](const M& m) { return fixed(m.meanAccelerationMmS2, 1); }},
-      {QObject::tr("Mean jerk (mm/s³)"), [](const M& m) { return fixed(m.meanJerkMmS3, 0); }},
-      {QObject::tr("Strokes"), [](const M& m) { return QString::number(m.strokeCount()); }},
-      {QObject::tr("Mean force (N)"), [](const M& m) { return fixed(m.meanForceN, 2); }},
-      {QObject::tr("Max force (N)"), [](const M& m) { return fixed(m.maxForceN, 2); }},
-      {QObject::tr("Removed (mm³)"), [](const M& m) { return fixed(m.removedVolumeMm3, 1); }},
-      {QObject::tr("Critical violations (voxels)"), [](const M& m) { return QString::number(m.criticalViolations); }},
-      {QObject::tr("Warnings"), [](const M& m) { return QString::number(m.warnings); }}};
+  std::vector<SummaryRow> rows;
+  // The scalar metrics (sim/metrics/ScalarMetrics.h), each read off a session by its position.
+  const std::vector<sim::ScalarMetric> titles = sim::scalarMetrics(M{});
+  for (std::size_t i = 0; i < titles.size(); ++i) {
+    const sim::ScalarMetric& t = titles[i];
+    const QString unit = QString::fromStdString(t.unit);
+    rows.push_back({QString::fromStdString(t.title) + (unit.isEmpty() ? QString() : " (" + unit + ")"),
+                    [i](const M& m) {
+                      const sim::ScalarMetric x = sim::scalarMetrics(m)[i];
+                      return fixed(x.value, x.decimals);
+                    }});
+  }
   // Segments and burrs: the union over the sessions, so every column lines up.
   QStringList segments, burrs;
   for (const auto& s : sessions) {

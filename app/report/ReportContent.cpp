@@ -1,5 +1,7 @@
 #include "ReportContent.h"
 
+#include "sim/metrics/ScalarMetrics.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -140,20 +142,9 @@ std::vector<StructureSummary> structureSummaries(const recording::Recording& rec
 }  // namespace
 
 std::vector<MetricRow> metricRows(const sim::SessionMetrics& m) {
-  return {
-      {"Procedure time", "s", m.procedureTimeS, {}},
-      {"Drilling time", "s", m.drillingTimeS, {}},
-      {"Path length", "mm", m.pathLengthMm, {}},
-      {"Mean velocity", "mm/s", m.meanVelocityMmS, {}},
-      {"Mean acceleration", "mm/s\u00b2", m.meanAccelerationMmS2, {}},
-      {"Mean jerk", "mm/s\u00b3", m.meanJerkMmS3, {}},
-      {"Strokes", "", double(m.strokeCount()), {}},
-      {"Mean force", "N", m.meanForceN, {}},
-      {"Maximum force", "N", m.maxForceN, {}},
-      {"Volume removed", "mm\u00b3", m.removedVolumeMm3, {}},
-      {"Critical voxels removed", "", double(m.criticalViolations), {}},
-      {"Critical-structure warnings", "", double(m.warnings), {}},
-  };
+  std::vector<MetricRow> rows;
+  for (const sim::ScalarMetric& x : sim::scalarMetrics(m)) rows.push_back({x.title, x.unit, x.value, {}});
+  return rows;
 }
 
 ReportContent buildReportContent(const recording::Recording& rec, const sim::SessionMetrics& m) {

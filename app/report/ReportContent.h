@@ -68,7 +68,7 @@ ReportContent buildReportContent(const recording::Recording& recording, const si
 // Fills each row's reference range from the reference sessions' metrics.
 void addReferences(ReportContent& content, const std::vector<sim::SessionMetrics>& references);
 
-// The scalar metrics a report shows, in order, for one session.
+// The scalar metrics a report shows, in order, for one session (sim/metrics/ScalarMetrics.h).
 std::vector<MetricRow> metricRows(const sim::SessionMetrics& metrics);
 
 }  // namespace fivrs::report
