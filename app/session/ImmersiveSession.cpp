@@ -245,10 +245,8 @@ void ImmersiveSession::updateHud() {
   h.recording = drill_->recording();
   h.recordingS = h.recording ? recordingClock_.elapsed() / 1000.0 : 0.0;
   h.warning = drill_->warningText();
-  if (drill_->active() && s.nearestCriticalSegment >= 0 && s.nearestCriticalMm < 1e8) {
-    h.nearest = drill_->segmentName(s.nearestCriticalSegment);
-    h.nearestMm = s.nearestCriticalMm;
-  }
+  h.nearest = nearestStructure();
+  h.nearestMm = s.nearestCriticalMm;
   const QString eyes = eyes_ ? eyes_->hudText() : QString();
   h.status = eyes.isEmpty() ? status_ : eyes;
   // Said once on the HUD for the whole session: no warning will ever come.
