@@ -4,9 +4,6 @@
 #include <iostream>
 #include <optional>
 
-#include <QFileInfo>
-#include <QImage>
-
 #include <vtkCamera.h>
 #include <vtkRenderer.h>
 
@@ -177,9 +174,8 @@ int runRender(const std::vector<std::string>& args) {
     if (!fivrs::report::renderViews(view, o.width, o.height, {{o.azimuth, o.elevation}}, &images, &why, o.settings,
                                     o.shadowsGiven && o.settings.shadows))
       return fail("render needs OpenGL on X: " + why);
-    QImage(images[0].rgb.data(), images[0].width, images[0].height, images[0].width * 3, QImage::Format_RGB888)
-        .save(QString::fromStdString(o.out));
-    if (!QFileInfo(QString::fromStdString(o.out)).isFile()) return fail("cannot write " + o.out);
+    if (!fivrs::report::toImage(images[0]).save(QString::fromStdString(o.out)))
+      return fail("cannot write " + o.out);
     return 0;
   }
   fivrs::LoadOptions load;

@@ -73,4 +73,11 @@ bool renderViews(const RemovedView& view, int width, int height, const std::vect
   return true;
 }
 
+QImage toImage(const RgbImage& rgb) {
+  QImage image(rgb.width, rgb.height, QImage::Format_RGB888);
+  for (int y = 0; y < rgb.height; ++y)
+    std::copy_n(&rgb.rgb[std::size_t(y) * std::size_t(rgb.width) * 3], std::size_t(rgb.width) * 3, image.scanLine(y));
+  return image;
+}
+
 }  // namespace fivrs::report

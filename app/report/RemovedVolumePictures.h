@@ -2,6 +2,8 @@
 // The removed-volume view of a recording (core/RemovedVolume.h) on the recording's own anatomy,
 // and its pictures rendered offscreen: what `fivrs-cli render REC --removed`, the session report
 // and the Recordings dock show.
+#include <QImage>
+
 #include <memory>
 #include <string>
 #include <vector>
@@ -33,5 +35,8 @@ struct View {
 // voxels lie inside the faint intact anatomy, whose shadow would darken them all).
 bool renderViews(const RemovedView& view, int width, int height, const std::vector<View>& views,
                  std::vector<RgbImage>* out, std::string* why, RenderSettings settings = {}, bool keepShadows = false);
+
+// A rendered picture as a QImage (RGB888, its own copy of the pixels).
+QImage toImage(const RgbImage& rgb);
 
 }  // namespace fivrs::report

@@ -22,13 +22,6 @@ sim::SessionMetrics metricsOf(const recording::Recording& rec) {
   return sim::computeSessionMetrics(recording::metricsInput(rec));
 }
 
-QImage toImage(const RgbImage& rgb) {
-  QImage image(rgb.width, rgb.height, QImage::Format_RGB888);
-  for (int y = 0; y < rgb.height; ++y)
-    std::copy_n(&rgb.rgb[std::size_t(y) * std::size_t(rgb.width) * 3], std::size_t(rgb.width) * 3, image.scanLine(y));
-  return image;
-}
-
 std::vector<ReportPicture> pictures(const recording::Recording& rec, const std::string& anatomy,
                                     std::vector<std::string>& warnings) {
   std::vector<ReportPicture> out;
