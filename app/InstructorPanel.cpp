@@ -59,10 +59,13 @@ InstructorPanel::InstructorPanel(SessionSupervisor* supervisor, QWidget* parent)
   onRunningChanged();
 }
 
-void InstructorPanel::onRunningChanged() {
+bool InstructorPanel::sessionConnected() const {
   // A session that is slow to answer (Hung) is still the same session: its mirror goes on.
-  const bool connected = supervisor_->state() == SessionSupervisor::State::Running ||
-                         supervisor_->state() == SessionSupervisor::State::Hung;
+  return supervisor_->state() == SessionSupervisor::State::Running || supervisor_->state() == SessionSupervisor::State::Hung;
+}
+
+void InstructorPanel::onRunningChanged() {
+  const bool connected = sessionConnected();
   for (QWidget* w : {static_cast<QWidget*>(message_), static_cast<QWidget*>(send_), static_cast<QWidget*>(pause_)})
     w->setEnabled(connected);
   if (!connected) {
@@ -83,8 +86,7 @@ void InstructorPanel::onRunningChanged() {
 }
 
 void InstructorPanel::applyMirror() {
-  const bool connected = supervisor_->state() == SessionSupervisor::State::Running ||
-                         supervisor_->state() == SessionSupervisor::State::Hung;
+  const bool connected = sessionConnected();
   if (mirrorToggle_->isChecked() && connected && !mirroring_) {
     mirroring_ = supervisor_->startMirror();
     view_->setText(tr("Waiting for the first frame…"));

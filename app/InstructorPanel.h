@@ -30,6 +30,7 @@ class InstructorPanel : public QWidget {
   qint64 lastDelayMs() const { return delayMs_; }
 
  private:
+  bool sessionConnected() const;
   void onRunningChanged();
   void onFrame(const QImage& frame, qint64 seq, qint64 delayMs);
   void onStatus();
