@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <QDir>
+#include <QElapsedTimer>
 #include <QFile>
 #include <QProcess>
 #include <QStandardPaths>
@@ -23,7 +24,7 @@ class SlurmCluster {
  public:
   // Whether a cluster can be started here: Slurm and munge installed, and root (SlurmUser=root).
   static QString whyNot() {
-    for (const char* program : {"slurmctld", "slurmd", "sbatch", "squeue", "scontrol", "sinfo", "munged"})
+    for (const char* program : {"slurmctld", "slurmd", "sbatch", "squeue", "scontrol", "sinfo", "munged", "munge"})
       if (QStandardPaths::findExecutable(program).isEmpty() &&
           QStandardPaths::findExecutable(program, {"/usr/sbin", "/sbin"}).isEmpty())
         return QString("%1 is not installed (Debian slurm-wlm, munge)").arg(program);
@@ -42,12 +43,16 @@ class SlurmCluster {
   // Starts the daemons and waits (up to 30 s) for the node to be idle. False with *error.
   bool start(QString* error) {
     if (!dir_.isValid()) return fail(error, "no temporary folder");
-    if (!QFile::exists("/run/munge/munge.socket.2")) {
+    // A socket file is no proof: a machine restored from a snapshot keeps /run/munge/munge.socket.2
+    // with no munged behind it, and then every Slurm command retries munge until it times out.
+    if (!mungeAnswers()) {
       QDir().mkpath("/run/munge");
       QDir().mkpath("/var/log/munge");
       QDir().mkpath("/var/lib/munge");
       QProcess::execute("chown", {"munge:munge", "/run/munge", "/var/log/munge", "/var/lib/munge"});
-      QProcess::execute("munged", {"--force"});  // a system daemon: it stays for later tests
+      // --force: take over a stale socket and lock. A system daemon: it stays for later tests.
+      QProcess::execute("munged", {"--force"});
+      if (!mungeAnswers()) return fail(error, "munged does not answer (munge -n fails); see /var/log/munge/munged.log");
     }
     QDir(dir_.path()).mkpath("state");
     QDir(dir_.path()).mkpath("spool");
@@ -76,19 +81,42 @@ class SlurmCluster {
       p->start(name, {"-D"});
       if (!p->waitForStarted(5000)) return fail(error, QString("cannot start ") + name);
     }
-    for (int i = 0; i < 60; ++i) {
+    // Up to 40 s in all, so that a cluster that never comes up is reported well inside the test's
+    // own time limit, with what the daemons said.
+    QElapsedTimer waited;
+    waited.start();
+    while (waited.elapsed() < 40000) {
+      if (slurmctld_.state() == QProcess::NotRunning || slurmd_.state() == QProcess::NotRunning) break;
       QProcess sinfo;
       sinfo.start("sinfo", {"-h", "-o", "%T"});
-      sinfo.waitForFinished(5000);
+      if (!sinfo.waitForFinished(5000)) sinfo.kill(), sinfo.waitForFinished(1000);
       if (sinfo.readAllStandardOutput().contains("idle")) return true;
       QThread::msleep(500);
     }
-    return fail(error, "the one-node Slurm did not come up; see " + d + "/slurmctld.log and slurmd.log");
+    return fail(error, "the one-node Slurm did not come up.\nslurmctld.log:\n" + tail("slurmctld.log") +
+                           "\nslurmd.log:\n" + tail("slurmd.log"));
   }
 
   QString conf() const { return conf_; }
 
  private:
+  static bool mungeAnswers() {
+    QProcess munge;
+    munge.start("munge", {"-n"});
+    munge.closeWriteChannel();
+    if (!munge.waitForFinished(5000)) {
+      munge.kill();
+      munge.waitForFinished(1000);
+      return false;
+    }
+    return munge.exitStatus() == QProcess::NormalExit && munge.exitCode() == 0;
+  }
+  QString tail(const QString& log) const {
+    QFile f(dir_.filePath(log));
+    if (!f.open(QIODevice::ReadOnly)) return "(none)";
+    const QByteArray all = f.readAll();
+    return QString::fromUtf8(all.right(2000));
+  }
   static int freePort() {
     QTcpServer s;
     s.listen(QHostAddress::LocalHost, 0);
