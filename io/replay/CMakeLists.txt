@@ -3,6 +3,7 @@
 add_library(fivrs_io_replay STATIC
   ReplayCarving.cpp ReplayCarving.h
   RecordingMetrics.cpp RecordingMetrics.h
-  GazeSegmentation.cpp GazeSegmentation.h)
+  GazeSegmentation.cpp GazeSegmentation.h
+  ExpertReference.cpp ExpertReference.h)
 fivrs_module_headers(fivrs_io_replay io/replay)
 target_link_libraries(fivrs_io_replay PUBLIC fivrs_io_recording fivrs_io fivrs_sim_metrics)

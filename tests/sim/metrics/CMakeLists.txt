@@ -1,2 +1,3 @@
 fivrs_add_test(test_session_metrics SOURCES test_session_metrics.cpp LIBS fivrs_sim_metrics)
 fivrs_add_test(test_gaze_analysis SOURCES test_gaze_analysis.cpp LIBS fivrs_sim_metrics)
+fivrs_add_test(test_final_product SOURCES test_final_product.cpp LIBS fivrs_sim_metrics nlohmann_json::nlohmann_json)
