@@ -1,5 +1,7 @@
 #include "BurrContact.h"
 
+#include "BoneDensity.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -155,7 +157,8 @@ double BurrContact::cutToward(const Vec3& goal, double budgetMm3, MaterialChange
       front_.protectedExcess = std::max(front_.protectedExcess, excess);
       continue;
     }
-    const double unitCost = unitVolume * (code ? segments[code - 1].hardness : 1.0);
+    double unitCost = unitVolume * (code ? segments[code - 1].hardness : 1.0);
+    if (densityScale_) unitCost *= densityScale_[v] * (1.0 / kDensityScaleOne);
     const int take = std::min<int>(excess, int(std::min(255.0, std::floor(budget / unitCost))));
     if (take > 0) {
       const uint8_t after = uint8_t(value - take);

@@ -37,6 +37,9 @@ class BurrContact {
 
   void setBurr(const Burr& burr);
   const Burr& burr() const { return burr_; }
+  // Each voxel costs its segment's hardness times the CT density factor (MaterialGrid::
+  // densityScale) when on and the grid has one; its segment's hardness alone when off.
+  void setDensityHardness(bool on) { densityScale_ = on && !grid_.densityScale().empty() ? grid_.densityScale().data() : nullptr; }
   // Critical voxels cannot be cut (virtual fixture); they stop the burr like any material.
   void setProtectCritical(bool on) {
     protectCritical_ = on;
@@ -110,6 +113,7 @@ class BurrContact {
   }
 
   MaterialGrid& grid_;
+  const uint8_t* densityScale_ = nullptr;
   Burr burr_;
   double radius_ = 2.0;
   float rampInv_ = 1.0f;

@@ -1,5 +1,7 @@
 #include "CtMaterials.h"
 
+#include "BoneDensity.h"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -13,12 +15,6 @@ namespace {
 
 // Shown like the materials they are: soft tissue pink, bone from ivory to white.
 const Color kColors[] = {{0.87, 0.58, 0.55}, {0.93, 0.86, 0.62}, {0.95, 0.93, 0.85}, {0.85, 0.92, 1.0}};
-
-std::string huText(double hu) {
-  std::ostringstream s;
-  s << std::lround(hu);
-  return s.str();
-}
 
 }  // namespace
 
@@ -87,22 +83,10 @@ std::string CtMaterialTable::toJson() const {
 }
 
 std::string ctDrillProblem(const Dataset& d) {
-  const std::string what = "it has no segmentation";
-  if (!d.image) return what;
-  // "OT" (other) is what a reader says when the file does not tell (NRRD, NIfTI): judge by values.
-  const bool unknownModality = d.modality.empty() || d.modality == "OT";
-  if (!unknownModality && d.modality != "CT")
-    return what + " and is " + d.modality + ", not CT: only a CT's Hounsfield units say where bone is; segment it first (segment editor)";
-  const ScalarType t = d.image->scalarType();
-  if (t == ScalarType::UInt8 || d.image->geometry().voxelCount() == 0)
-    return what + " and holds 8-bit values, not Hounsfield units; segment it first (segment editor)";
-  if (unknownModality) {
-    const auto [lo, hi] = d.image->range();
-    if (lo > -500.0 || hi < 200.0)
-      return what + " and its values (" + huText(lo) + ".." + huText(hi) +
-             ") are not a CT's Hounsfield units (air near -1000); segment it first (segment editor)";
-  }
-  return {};
+  const std::string why = hounsfieldProblem(d);
+  if (why.empty()) return {};
+  return "it has no segmentation, and " + why +
+         ": only a CT's Hounsfield units say where bone is; segment it first (segment editor)";
 }
 
 std::shared_ptr<Dataset> drillableFromCt(const Dataset& ct, const CtMaterialTable& table) {

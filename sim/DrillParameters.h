@@ -15,6 +15,9 @@ struct DrillParameters {
 
   // Removal: rate = nominal(burr) * speed * min(1, contact force / referenceForce) / hardness.
   double referenceForceN = 1.0;
+  // Where a CT lies under the segmentation, a bone voxel's hardness follows its density
+  // (BoneDensity.h); off: every voxel of a segment is as hard as the segment.
+  bool hardnessFromCt = true;
 
   // Vibration while the drill runs (FIVRS eq. 2): F = F_collision + n * A sin(2 pi f t).
   double vibrationAmplitudeN = 0.15;

@@ -1,5 +1,7 @@
 #include "DrillSimulation.h"
 
+#include "BoneDensity.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -33,6 +35,8 @@ DrillSimulation::DrillSimulation(const Dataset& anatomy, const DrillParameters& 
   warningActive_.assign(n, 0);
   violatedThisStroke_.assign(n, 0);
   contact_.setProtectCritical(params_.virtualFixture);
+  grid_.setDensityScale(densityHardnessScale(anatomy, grid_));
+  contact_.setDensityHardness(params_.hardnessFromCt);
   state_.burrSpec = contact_.burr();
   std::size_t critical = 0;
   for (const SegmentMaterial& m : grid_.segments()) critical += m.critical;
@@ -90,6 +94,7 @@ void DrillSimulation::setParameters(const DrillParameters& params) {
   params_ = params;
   shaft_.setParameters(params);
   contact_.setProtectCritical(params.virtualFixture);
+  contact_.setDensityHardness(params.hardnessFromCt);
 }
 
 void DrillSimulation::publishEvent(SimEventKind kind, int segment, double value) {

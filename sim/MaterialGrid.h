@@ -6,6 +6,7 @@
 // forces out).
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/Dataset.h"
@@ -53,6 +54,11 @@ class MaterialGrid {
   // FIVRS counted. Voxels removed before the session (a loaded drilled state) count too.
   std::vector<uint8_t> removedMask(const uint8_t* occupancy) const;
 
+  // Per voxel, the factor on its segment's hardness from the CT's density, in
+  // 1/kDensityScaleOne (BoneDensity.h); empty when no CT lies under the anatomy.
+  void setDensityScale(std::vector<uint8_t> scale) { densityScale_ = std::move(scale); }
+  const std::vector<uint8_t>& densityScale() const { return densityScale_; }
+
   // The occupancy the anatomy started with (255 on material, or a loaded drilled state).
   const std::vector<uint8_t>& initialOccupancy() const { return initial_; }
 
@@ -81,6 +87,7 @@ class MaterialGrid {
   double rampWidth_ = 1.0;
   std::vector<uint8_t> occupancy_;
   std::vector<uint8_t> initial_;
+  std::vector<uint8_t> densityScale_;
   std::vector<uint8_t> codes_;
   std::vector<SegmentMaterial> segments_;
   Index3 brickDims_{0, 0, 0};

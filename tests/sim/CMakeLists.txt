@@ -11,3 +11,4 @@ fivrs_add_test(test_pose SOURCES test_pose.cpp LIBS fivrs_sim_streams fivrs_devi
 add_subdirectory(metrics)
 fivrs_add_test(test_critical_distance_field SOURCES test_critical_distance_field.cpp LIBS fivrs_sim)
 fivrs_add_test(test_material_grid SOURCES test_material_grid.cpp LIBS fivrs_sim fivrs_io_adf)
+fivrs_add_test(test_bone_density SOURCES test_bone_density.cpp LIBS fivrs_sim fivrs_io)
