@@ -18,7 +18,10 @@ add_library(fivrs_devices STATIC
   GoalTracker.cpp GoalTracker.h
   InputMixer.cpp InputMixer.h
   KeyboardMouseDevice.cpp KeyboardMouseDevice.h
+  JoystickIds.cpp JoystickIds.h
   JoystickPedal.cpp JoystickPedal.h
+  PedalSettings.cpp PedalSettings.h
+  PedalCalibrator.cpp PedalCalibrator.h
   HidReports.cpp HidReports.h
   HidDeviceIds.cpp HidDeviceIds.h
   HidInputDevice.cpp HidInputDevice.h

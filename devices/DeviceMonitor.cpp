@@ -9,6 +9,7 @@
 #include "ForceDimensionDevice.h"
 #include "HidFootPedal.h"
 #include "OpenHapticsDevice.h"
+#include "PedalSettings.h"
 #include "SpaceMouse.h"
 #include "UsbHotplug.h"
 
@@ -194,24 +195,66 @@ void DeviceMonitor::scanJoysticks() {
   if (!dir.exists()) return;
   const QStringList names =
       dir.entryList({QStringLiteral("js*")}, QDir::System | QDir::Files | QDir::NoDotAndDotDot, QDir::Name);
+  bool unusedChanged = false;
   for (const QString& n : names) {
     const QString path = dir.absoluteFilePath(n);
-    if (ignoredJoysticks_.contains(path)) continue;
-    if (InputDevice* existing = byId(QStringLiteral("js:") + path)) {
-      if (!existing->isConnected()) existing->reconnect(path);
+    if (unused_.contains(path)) continue;
+    auto* existing = qobject_cast<JoystickPedal*>(byId(QStringLiteral("js:") + path));
+    if (existing && existing->isConnected()) continue;
+    const JoystickIdentity identity = readJoystickIdentity(options_.sysfsRoot, path);
+    // The pedal that left this node came back: reopen it. Another joystick under the same node
+    // (a gamepad plugged in meanwhile) goes through the rule below, never into the old pedal.
+    if (existing && existing->identity().sameDevice(identity)) {
+      existing->reconnect(path);
       continue;
     }
-    auto* pedal = new JoystickPedal(path, options_.joystickMapping, this);
-    bool wanted = options_.joystickNameFilter.isEmpty() || !pedal->isConnected();
-    for (const QString& f : options_.joystickNameFilter)
-      wanted = wanted || pedal->driverName().contains(f, Qt::CaseInsensitive);
-    if (!wanted) {
-      ignoredJoysticks_.insert(path);
-      delete pedal;
+    const std::optional<JoystickMapping> mapping = pedalMapping(identity);
+    if (!mapping) {
+      unused_.insert(path, identity);
+      unusedChanged = true;
       continue;
     }
+    if (existing) {
+      existing->setIdentity(identity);
+      existing->setMapping(*mapping);
+      existing->reconnect(path);
+      continue;
+    }
+    auto* pedal = new JoystickPedal(path, *mapping, this);
+    pedal->setIdentity(identity);
     adopt(pedal);
   }
+  if (unusedChanged) emit unusedJoysticksChanged();
+}
+
+std::optional<JoystickMapping> DeviceMonitor::pedalMapping(const JoystickIdentity& identity) const {
+  const std::unique_ptr<QSettings> settings = PedalSettings::openShared();
+  const PedalSettings saved(*settings);
+  const QString key = identity.settingsKey();
+  const std::optional<KnownJoystickPedal> known = findKnownJoystickPedal(identity.vendorId, identity.productId);
+  if (!known && !saved.useAsPedal(key)) return std::nullopt;
+  JoystickMapping mapping = options_.joystickMapping;
+  if (known) mapping.speedAxis = known->speedAxis;
+  QString error;
+  mapping = saved.apply(key, mapping, &error);
+  if (!error.isEmpty()) qWarning("%s", qPrintable(error));
+  return mapping;
+}
+
+bool DeviceMonitor::useJoystickAsPedal(const QString& node, QString* error) {
+  const auto it = unused_.constFind(node);
+  if (it == unused_.constEnd()) {
+    if (error)
+      *error = tr("%1 is not an unused joystick (it was unplugged, or it is a pedal already): look at the Devices "
+                  "dock's list again.").arg(node);
+    return false;
+  }
+  const JoystickIdentity identity = it.value();
+  PedalSettings(*PedalSettings::openShared()).setUseAsPedal(identity.settingsKey(), true);
+  unused_.remove(node);
+  emit unusedJoysticksChanged();
+  scanJoysticks();  // the same rule adopts it now that it is assigned
+  return true;
 }
 
 void DeviceMonitor::markMissing() {
@@ -220,9 +263,17 @@ void DeviceMonitor::markMissing() {
     const QString node = nodePath(d.data());
     if (!node.isEmpty() && !QFileInfo::exists(node)) d->markDisconnected(tr("unplugged"));
   }
-  // A joystick that left may come back as another device under the same name.
-  for (auto it = ignoredJoysticks_.begin(); it != ignoredJoysticks_.end();)
-    it = QFileInfo::exists(*it) ? std::next(it) : ignoredJoysticks_.erase(it);
+  // A joystick that left may come back as another device under the same node.
+  bool unusedChanged = false;
+  for (auto it = unused_.begin(); it != unused_.end();) {
+    if (QFileInfo::exists(it.key())) {
+      ++it;
+    } else {
+      it = unused_.erase(it);
+      unusedChanged = true;
+    }
+  }
+  if (unusedChanged) emit unusedJoysticksChanged();
 }
 
 }  // namespace fivrs::devices

@@ -1,7 +1,9 @@
 #pragma once
 // Finds the input devices that come and go: libusb hotplug where available (plus a slow safety
 // scan), otherwise enumeration every second (hidapi for SpaceMice and HID pedals, /dev/input/js*
-// for joystick-API pedals). A known device that arrives is created (or reopened, if it was seen
+// for joystick-API pedals). A joystick is a pedal only when its USB IDs are a known pedal's
+// (findKnownJoystickPedal) or the user chose "Use as pedal" for it (PedalSettings); gamepads and a
+// SpaceMouse seen through the joystick API are listed as unused joysticks and never opened. A known device that arrives is created (or reopened, if it was seen
 // before); one whose node disappears is marked Disconnected, though its own failed read usually
 // says so first. With no USB at all (containers, CI) it starts, finds nothing and stops cleanly.
 // Haptic devices come through their vendors' libraries (OpenHaptics, Force Dimension DHD): a back-end
@@ -11,11 +13,14 @@
 #include <QList>
 #include <QObject>
 #include <QPointer>
-#include <QSet>
 #include <QStringList>
 #include <QTimer>
 #include <memory>
+#include <optional>
 
+#include <QMap>
+
+#include "JoystickIds.h"
 #include "JoystickPedal.h"
 
 namespace fivrs::devices {
@@ -27,10 +32,10 @@ struct DeviceMonitorOptions {
   bool joysticks = true;
   bool libusbHotplug = true;
   QString joystickDir = QStringLiteral("/dev/input");
-  // A joystick is taken as a pedal when its name contains one of these (case-insensitive);
-  // empty: every joystick. The mixer only arms a pedal it has seen released, so a gamepad
-  // resting at mid-axis never starts the drill either way.
-  QStringList joystickNameFilter;
+  // Where the joysticks' names and USB IDs are read (<sysfsRoot>/class/input/jsN/device/...).
+  QString sysfsRoot = QStringLiteral("/sys");
+  // The mapping a joystick pedal starts from (a known pedal's speed axis and the user's saved
+  // calibration, read from QSettings through PedalSettings, go on top).
   JoystickMapping joystickMapping;
   int pollIntervalMs = 1000;    // without hotplug
   int safetyScanMs = 5000;      // with hotplug (non-USB joysticks, missed events)
@@ -59,6 +64,11 @@ class DeviceMonitor : public QObject {
 
   // Every device found so far (owned by the monitor), connected or not.
   QList<InputDevice*> devices() const;
+  // Joysticks plugged in that are not used as pedals (not a known pedal, not assigned), by node.
+  QList<JoystickIdentity> unusedJoysticks() const { return unused_.values(); }
+  // The user's "Use as pedal" for an unused joystick: saved for that device (PedalSettings) and
+  // adopted at once. False, with the reason, when `node` is not an unused joystick (any more).
+  bool useJoystickAsPedal(const QString& node, QString* error = nullptr);
   // One line per haptic back-end: its device's name, or why there is none ("The OpenHaptics
   // library 'libHD.so' could not be loaded ... set FIVRS_HD_LIBRARY ...").
   QStringList hapticStatus() const { return hapticStatus_; }
@@ -71,6 +81,7 @@ class DeviceMonitor : public QObject {
   void deviceAdded(fivrs::devices::InputDevice* device);
   void backendChanged(const QString& description);
   void hapticStatusChanged(const QStringList& lines);
+  void unusedJoysticksChanged();
 
  private:
   void scheduleRescan();
@@ -80,6 +91,7 @@ class DeviceMonitor : public QObject {
   void scanHid();
   void scanJoysticks();
   void markMissing();
+  std::optional<JoystickMapping> pedalMapping(const JoystickIdentity& identity) const;
   InputDevice* byId(const QString& id) const;
   void adopt(InputDevice* device);
 
@@ -88,7 +100,7 @@ class DeviceMonitor : public QObject {
   QTimer scanTimer_;
   QTimer settleTimer_;
   QList<QPointer<InputDevice>> devices_;
-  QSet<QString> ignoredJoysticks_;  // paths whose name did not pass the filter
+  QMap<QString, JoystickIdentity> unused_;  // joystick nodes that are not pedals
   QString backend_;
   QStringList hapticStatus_;
   QElapsedTimer hapticClock_;

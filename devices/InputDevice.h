@@ -35,6 +35,8 @@ class InputDevice : public QObject {
   virtual double takeAxialStepMm() { return 0.0; }
   // A short line for the devices panel ("pedal 42 %", "/dev/input/js0").
   virtual QString detail() const { return {}; }
+  // Why a pedal reads released whatever the foot does (its axis was never seen at rest), or empty.
+  virtual QString notArmedReason() const { return {}; }
 
   // The device monitor saw the device leave: close what is open and report it.
   virtual void markDisconnected(const QString& reason);

@@ -195,6 +195,10 @@ InputMixer::PedalReading InputMixer::readPedals() const {
     if (!r.attached || v > r.value) r.name = e.name;
     r.attached = true;
     r.settled = r.settled && e.polled;
+    if (const QString why = e.device->notArmedReason(); !why.isEmpty() && r.notArmedWhy.isEmpty()) {
+      r.notArmedName = e.name;
+      r.notArmedWhy = why;
+    }
     if (std::isfinite(v)) r.value = std::max(r.value, std::clamp(v, 0.0, 1.0));
   }
   return r;
@@ -303,6 +307,8 @@ void InputMixer::updateStatus() {
   } else if (pedal.attached) {
     if (current_.drillOn)
       s = tr("Drill on (foot pedal '%1').").arg(pedal.name);
+    else if (!pedal.notArmedWhy.isEmpty())
+      s = tr("Foot pedal '%1' is not armed: %2.").arg(pedal.notArmedName, pedal.notArmedWhy);
     else if (pedalArmed_)
       s = tr("Foot pedal '%1' controls the drill.").arg(pedal.name);
     else

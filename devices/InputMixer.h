@@ -109,6 +109,8 @@ class InputMixer : public QObject {
     double value = 0.0;
     bool settled = true;  // every attached pedal has been read since it connected
     QString name;
+    QString notArmedName;  // a pedal that cannot arm yet, and why (InputDevice::notArmedReason)
+    QString notArmedWhy;
   };
   Entry* find(const QObject* device);
   void onConnectionChanged(Entry& entry);

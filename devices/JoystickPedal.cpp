@@ -22,8 +22,8 @@ QString errnoText(int e) { return QString::fromLocal8Bit(std::strerror(e)); }
 }  // namespace
 
 double joystickAxisToPedal(int raw, const JoystickCalibration& c) {
-  double lo = c.rawReleased, hi = c.rawPressed;
-  if (c.invert) std::swap(lo, hi);
+  // (raw - rest) / (press - rest) works for both directions: an inverted axis has press < rest.
+  const double lo = c.rawReleased, hi = c.rawPressed;
   if (hi == lo) return 0.0;
   return std::clamp((raw - lo) / (hi - lo), 0.0, 1.0);
 }
@@ -50,8 +50,23 @@ JoystickPedal::JoystickPedal(int fd, const QString& name, const JoystickMapping&
 JoystickPedal::~JoystickPedal() { closeFd(); }
 
 void JoystickPedal::setMapping(const JoystickMapping& mapping) {
+  if (mapping.speedAxis != mapping_.speedAxis || !(mapping.calibration == mapping_.calibration)) restSeen_ = false;
   mapping_ = mapping;
   updatePedal();
+}
+
+void JoystickPedal::setIdentity(const JoystickIdentity& identity) {
+  identity_ = identity;
+  if (driverName_.isEmpty() && !identity.name.isEmpty() && !path_.isEmpty())
+    setDisplayName(tr("%1 (%2)").arg(identity.name, path_));
+}
+
+int JoystickPedal::rawAxis(int axis) const {
+  return axis >= 0 && axis < kMaxAxes ? axes_[static_cast<std::size_t>(axis)] : 0;
+}
+
+bool JoystickPedal::axisSeen(int axis) const {
+  return axis >= 0 && axis < kMaxAxes && axesSeen_[static_cast<std::size_t>(axis)];
 }
 
 bool JoystickPedal::openPath() {
@@ -70,7 +85,10 @@ bool JoystickPedal::openPath() {
     driverName_ = QString::fromLocal8Bit(name).trimmed();
     setDisplayName(tr("%1 (%2)").arg(driverName_, path_));
   }
-  axisSeen_ = false;
+  axes_.fill(0);
+  axesSeen_.fill(false);
+  axisCount_ = 0;
+  restSeen_ = false;
   switchDown_ = false;
   pending_.clear();
   setConnection(ConnectionState::Connected);
@@ -137,11 +155,11 @@ void JoystickPedal::handleEvent(uint8_t type, uint8_t number, int16_t value) {
   const bool init = (type & JS_EVENT_INIT) != 0;
   type = static_cast<uint8_t>(type & ~JS_EVENT_INIT);
   if (type == JS_EVENT_AXIS) {
-    if (number == mapping_.speedAxis) {
-      rawAxis_ = value;
-      axisSeen_ = true;
-      updatePedal();
-    }
+    if (number >= kMaxAxes) return;
+    axes_[number] = value;
+    axesSeen_[number] = true;
+    axisCount_ = std::max(axisCount_, number + 1);
+    if (number == mapping_.speedAxis) updatePedal();
     return;
   }
   if (type != JS_EVENT_BUTTON) return;
@@ -160,12 +178,30 @@ void JoystickPedal::handleEvent(uint8_t type, uint8_t number, int16_t value) {
 
 void JoystickPedal::updatePedal() {
   if (!isConnected()) return;
-  // Until the axis has reported, the pedal reads released: never guess "pressed".
-  const double axis = (mapping_.speedAxis >= 0 && axisSeen_) ? joystickAxisToPedal(rawAxis_, mapping_.calibration) : 0.0;
+  // Until the axis has reported, and been seen at rest, the pedal reads released: never guess
+  // "pressed", and never take an axis resting mid-way (a centred stick) for a pressed pedal.
+  double axis = 0.0;
+  if (axisSeen(mapping_.speedAxis)) {
+    const double depth = joystickAxisToPedal(rawAxis(), mapping_.calibration);
+    if (depth <= kRestTolerance) restSeen_ = true;
+    if (restSeen_) axis = depth;
+  }
   mutableInput().pedal = std::max(axis, switchDown_ ? 1.0 : 0.0);
 }
 
+QString JoystickPedal::notArmedReason() const {
+  if (!isConnected() || mapping_.speedAxis < 0 || restSeen_) return {};
+  if (!axisSeen(mapping_.speedAxis))
+    return tr("axis %1 has not reported yet; it counts once it is seen at rest").arg(mapping_.speedAxis);
+  const int depth = qRound(joystickAxisToPedal(rawAxis(), mapping_.calibration) * 100);
+  return tr("axis %1 reads %2 % and has not been seen at rest: release the pedal; if it is released, "
+            "calibrate it in the Devices dock (a centred stick or an inverted axis never arms)")
+      .arg(mapping_.speedAxis)
+      .arg(depth);
+}
+
 QString JoystickPedal::detail() const {
+  if (const QString why = notArmedReason(); !why.isEmpty()) return tr("not armed: %1").arg(why);
   QString s = tr("pedal %1 %").arg(qRound(input().pedal * 100));
   if (input().clutch) s += tr(", clutch");
   if (!path_.isEmpty()) s += QStringLiteral(", ") + path_;

@@ -3,23 +3,32 @@
 // is the drill speed, buttons are the clutch and burr changes. The reader works on any file
 // descriptor that delivers struct js_event (a FIFO or socketpair in the tests): end of file,
 // ENODEV or a hang-up means the pedal is gone.
+// Safety: the speed axis counts only once it has been seen at rest (within kRestTolerance of the
+// calibrated "released"); until then the pedal reads 0 and says why in notArmedReason(). A gamepad
+// stick centred at 50 %, or a pedal whose axis is inverted and not yet calibrated, never runs the drill.
 #include <QByteArray>
 #include <QString>
+#include <array>
 
 #include "InputDevice.h"
+#include "JoystickIds.h"
 
 namespace fivrs::devices {
 
-// Raw axis values (-32767..32767) at rest and fully pressed; invert swaps them for pedals that
-// read high at rest.
+// Raw axis values (-32767..32767) at rest and fully pressed. A pedal that reads high at rest
+// (an inverted axis) simply has rawReleased > rawPressed.
 struct JoystickCalibration {
   int rawReleased = -32767;
   int rawPressed = 32767;
-  bool invert = false;
+  bool isInverted() const { return rawReleased > rawPressed; }
+  bool operator==(const JoystickCalibration& o) const { return rawReleased == o.rawReleased && rawPressed == o.rawPressed; }
 };
 
 // Raw axis -> pedal depth 0..1 (clamped; a degenerate calibration reads 0).
 double joystickAxisToPedal(int raw, const JoystickCalibration& calibration);
+
+// How close to "released" (depth 0..1) the axis must come before the pedal arms.
+constexpr double kRestTolerance = 0.05;
 
 struct JoystickMapping {
   int speedAxis = 0;           // -1: no axis (a switch pedal)
@@ -39,12 +48,24 @@ class JoystickPedal : public InputDevice {
   JoystickPedal(int fd, const QString& name, const JoystickMapping& mapping = {}, QObject* parent = nullptr);
   ~JoystickPedal() override;
 
+  // A new axis or calibration must see the pedal at rest again before it arms.
   void setMapping(const JoystickMapping& mapping);
   const JoystickMapping& mapping() const { return mapping_; }
   const QString& path() const { return path_; }
   // The driver's name for the joystick (JSIOCGNAME); empty for a FIFO, a socket or an unopened node.
   const QString& driverName() const { return driverName_; }
-  int rawAxis() const { return rawAxis_; }
+  // Name and USB IDs from sysfs, set by the device monitor (empty for a pedal made from a descriptor).
+  // Without a driver name (JSIOCGNAME), sysfs' name is shown.
+  void setIdentity(const JoystickIdentity& identity);
+  const JoystickIdentity& identity() const { return identity_; }
+  // The speed axis' raw value (0 until it reported), and any axis' (for calibration).
+  int rawAxis() const { return rawAxis(mapping_.speedAxis); }
+  int rawAxis(int axis) const;
+  bool axisSeen(int axis) const;
+  int axisCount() const { return axisCount_; }  // highest axis number reported + 1
+  // The speed axis has been seen at rest since the pedal opened (or was calibrated): it may arm.
+  bool restSeen() const { return restSeen_; }
+  QString notArmedReason() const override;
 
   void poll() override;
   QString detail() const override;
@@ -59,11 +80,16 @@ class JoystickPedal : public InputDevice {
 
   QString path_;
   QString driverName_;
+  JoystickIdentity identity_;
   JoystickMapping mapping_;
   int fd_ = -1;
   QByteArray pending_;  // a partial js_event from the last read
-  int rawAxis_ = 0;
-  bool axisSeen_ = false;
+  // js_event.number is 8 bits; the kernel reports at most ABS_CNT (64) axes.
+  static constexpr int kMaxAxes = 64;
+  std::array<int, kMaxAxes> axes_{};
+  std::array<bool, kMaxAxes> axesSeen_{};
+  int axisCount_ = 0;
+  bool restSeen_ = false;
   bool switchDown_ = false;
 };
 

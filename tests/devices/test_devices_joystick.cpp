@@ -1,17 +1,23 @@
-// JoystickPedal: calibration, js_event reading from a socketpair and a FIFO, disconnects, and the
-// whole path from a pedal that is unplugged to the drill input the simulation reads.
+// JoystickPedal: calibration, js_event reading from a socketpair and a FIFO, disconnects, the
+// whole path from a pedal that is unplugged to the drill input the simulation reads, and the rule
+// that an axis must be seen at rest before it can run the drill. PedalCalibrator: rest and full
+// press captured from the event stream, inverted axes, saved per device.
 #include <fcntl.h>
 #include <linux/joystick.h>
 #include <sys/socket.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <QSettings>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "devices/DevicesModel.h"
 #include "devices/InputMixer.h"
 #include "devices/JoystickPedal.h"
+#include "devices/PedalCalibrator.h"
+#include "devices/PedalSettings.h"
 
 using namespace fivrs;
 using namespace fivrs::devices;
@@ -54,13 +60,16 @@ class TestDevicesJoystick : public QObject {
     QCOMPARE(joystickAxisToPedal(32767, c), 1.0);
     QCOMPARE(joystickAxisToPedal(0, c), 0.5);
     QCOMPARE(joystickAxisToPedal(-32768, c), 0.0);  // clamped
-    c.invert = true;
-    QCOMPARE(joystickAxisToPedal(-32767, c), 1.0);
-    QCOMPARE(joystickAxisToPedal(32767, c), 0.0);
-    JoystickCalibration half{0, 32767, false};  // a pedal that rests at 0
+    JoystickCalibration inverted{30000, -31000};  // reads high at rest
+    QVERIFY(inverted.isInverted());
+    QCOMPARE(joystickAxisToPedal(30000, inverted), 0.0);
+    QCOMPARE(joystickAxisToPedal(32767, inverted), 0.0);  // beyond rest: clamped
+    QCOMPARE(joystickAxisToPedal(-31000, inverted), 1.0);
+    QCOMPARE(joystickAxisToPedal(-500, inverted), 0.5);
+    JoystickCalibration half{0, 32767};  // a pedal that rests at 0
     QCOMPARE(joystickAxisToPedal(-1000, half), 0.0);
     QCOMPARE(joystickAxisToPedal(32767, half), 1.0);
-    JoystickCalibration broken{5, 5, false};
+    JoystickCalibration broken{5, 5};
     QCOMPARE(joystickAxisToPedal(100, broken), 0.0);
   }
 
@@ -142,6 +151,7 @@ class TestDevicesJoystick : public QObject {
     QVERIFY(pedal.isConnected());
     QCOMPARE(pedal.path(), path);
     QVERIFY(pedal.driverName().isEmpty());
+    QVERIFY(writeEvent(writer, JS_EVENT_AXIS | JS_EVENT_INIT, 0, -32767));
     QVERIFY(writeEvent(writer, JS_EVENT_AXIS, 0, 32767));
     pedal.poll();
     QCOMPARE(pedal.input().pedal, 1.0);
@@ -187,6 +197,152 @@ class TestDevicesJoystick : public QObject {
     QVERIFY(!in.commandDeviceConnected);
     QCOMPARE(in.speed, 0.0);
     QVERIFY(mixer.statusMessage().contains(QLatin1String("FIVRS pedal")));
+  }
+
+  // The gamepad: its stick rests centred, which the default range reads as 50 %. It is
+  // never seen at rest, so it never runs the drill, however long it is held or moved, and the mixer
+  // and the dock's detail say why.
+  void axisRestingAtHalfNeverStartsTheDrill() {
+    SocketPair sp;
+    sim::LatestValue<sim::DrillInput> out;
+    InputMixer mixer(&out);
+    auto* pad = new JoystickPedal(sp.reader, QStringLiteral("Gamepad"), {}, &mixer);
+    mixer.addDevice(pad);
+    DevicesModel model;
+    model.setRefreshInterval(0);
+    model.addDevice(pad);
+    // Read once before the stick reports: the mixer takes that "released" as a real reading and
+    // arms, so only the pedal's own rule keeps the 50 % that follows from running the drill.
+    mixer.tick(0.004);
+    QVERIFY(writeEvent(sp.writer, JS_EVENT_AXIS | JS_EVENT_INIT, 0, 0));
+    for (int i = 0; i < 10; ++i) mixer.tick(0.004);
+    QVERIFY(!out.read().drillOn);
+    QCOMPARE(pad->input().pedal, 0.0);
+    QVERIFY(!pad->restSeen());
+    QVERIFY2(pad->notArmedReason().contains(QLatin1String("50 %")), qPrintable(pad->notArmedReason()));
+    QVERIFY2(mixer.statusMessage().contains(QLatin1String("not armed")), qPrintable(mixer.statusMessage()));
+    const QString detail = model.data(model.index(0, DevicesModel::DetailColumn), Qt::DisplayRole).toString();
+    QVERIFY2(detail.startsWith(QLatin1String("not armed")), qPrintable(detail));
+    // Pushed all the way and back to the centre: still never at rest, never on.
+    for (int16_t v : {16000, 32767, 8000, 0, 20000}) {
+      QVERIFY(writeEvent(sp.writer, JS_EVENT_AXIS, 0, v));
+      mixer.tick(0.004);
+      QVERIFY(!out.read().drillOn);
+      QCOMPARE(out.read().speed, 0.0);
+    }
+  }
+
+  // A pedal whose first reading is pressed (foot down while it is plugged in) arms only after it
+  // was released; the keyboard stays locked out meanwhile, as with any pedal.
+  void firstReadingPressedArmsAfterRelease() {
+    SocketPair sp;
+    sim::LatestValue<sim::DrillInput> out;
+    InputMixer mixer(&out);
+    auto* pedal = new JoystickPedal(sp.reader, QStringLiteral("Pedal"), {}, &mixer);
+    mixer.addDevice(pedal);
+    QVERIFY(writeEvent(sp.writer, JS_EVENT_AXIS | JS_EVENT_INIT, 0, 32767));
+    mixer.tick(0.004);
+    QVERIFY(!out.read().drillOn);
+    QVERIFY(!pedal->notArmedReason().isEmpty());
+    QVERIFY(writeEvent(sp.writer, JS_EVENT_AXIS, 0, -32767));
+    mixer.tick(0.004);
+    QVERIFY(pedal->restSeen());
+    QVERIFY(pedal->notArmedReason().isEmpty());
+    QVERIFY(!out.read().drillOn);
+    QVERIFY(writeEvent(sp.writer, JS_EVENT_AXIS, 0, 32767));
+    mixer.tick(0.004);
+    QVERIFY(out.read().drillOn);
+    QCOMPARE(out.read().speed, 1.0);
+  }
+
+  // Calibration from the event stream: an inverted pedal (high at rest) captured at rest and fully
+  // pressed maps rest to 0 and press to 1, must be seen at rest under the new range, and is saved
+  // for its device.
+  void calibratorCapturesAnInvertedAxis() {
+    QTemporaryDir dir;
+    QSettings settings(dir.filePath(QStringLiteral("devices.ini")), QSettings::IniFormat);
+    SocketPair sp;
+    sim::LatestValue<sim::DrillInput> out;
+    InputMixer mixer(&out);
+    JoystickMapping m;
+    m.speedAxis = 0;
+    auto* pedal = new JoystickPedal(sp.reader, QStringLiteral("Medical pedal"), m, &mixer);
+    JoystickIdentity id;
+    id.node = QStringLiteral("/dev/input/js3");
+    id.vendorId = 0x1234;
+    id.productId = 0xabcd;
+    pedal->setIdentity(id);
+    mixer.addDevice(pedal);
+    PedalCalibrator calibrator(&settings);
+    QSignalSpy applied(&calibrator, &PedalCalibrator::applied);
+    QString error;
+    QVERIFY(!calibrator.captureRest(&error));  // no pedal yet
+    QVERIFY(!error.isEmpty());
+    calibrator.setPedal(pedal);
+    calibrator.setAxis(2);
+    QVERIFY(!calibrator.captureRest(&error));  // axis 2 never reported
+    QVERIFY2(error.contains(QLatin1String("Axis 2")), qPrintable(error));
+
+    // The pedal at rest reads high on axis 2; the default range on axis 0 says nothing about it.
+    QVERIFY(writeEvent(sp.writer, JS_EVENT_AXIS | JS_EVENT_INIT, 0, 0));
+    QVERIFY(writeEvent(sp.writer, JS_EVENT_AXIS | JS_EVENT_INIT, 2, 29500));
+    mixer.tick(0.004);
+    QVERIFY(!out.read().drillOn);
+    QCOMPARE(calibrator.liveRaw(), 29500);
+    QVERIFY(calibrator.captureRest(&error));
+    // A "full press" captured without pressing is refused: too little travel.
+    QVERIFY(calibrator.capturePress(&error));
+    QCOMPARE(applied.count(), 0);
+    QVERIFY2(calibrator.stateText().contains(QLatin1String("moved only 0")), qPrintable(calibrator.stateText()));
+    QVERIFY(writeEvent(sp.writer, JS_EVENT_AXIS, 2, -30500));
+    mixer.tick(0.004);
+    QVERIFY(calibrator.capturePress(&error));
+    QCOMPARE(applied.count(), 1);
+    QCOMPARE(pedal->mapping().speedAxis, 2);
+    QVERIFY(pedal->mapping().calibration.isInverted());
+    QVERIFY2(calibrator.stateText().contains(QLatin1String("inverted")), qPrintable(calibrator.stateText()));
+
+    // Still pressed: the new range must see it at rest first.
+    mixer.tick(0.004);
+    QVERIFY(!out.read().drillOn);
+    QCOMPARE(pedal->input().pedal, 0.0);
+    QVERIFY(writeEvent(sp.writer, JS_EVENT_AXIS, 2, 29500));
+    mixer.tick(0.004);
+    QCOMPARE(pedal->input().pedal, 0.0);
+    QVERIFY(!out.read().drillOn);
+    QVERIFY(writeEvent(sp.writer, JS_EVENT_AXIS, 2, -500));  // half way
+    mixer.tick(0.004);
+    QVERIFY(std::abs(pedal->input().pedal - 0.5) < 1e-3);
+    QVERIFY(out.read().drillOn);
+    QVERIFY(writeEvent(sp.writer, JS_EVENT_AXIS, 2, -30500));
+    mixer.tick(0.004);
+    QCOMPARE(pedal->input().pedal, 1.0);
+    QCOMPARE(out.read().speed, 1.0);
+
+    const std::optional<PedalCalibration> saved = PedalSettings(settings).calibration(id.settingsKey(), &error);
+    QVERIFY2(saved, qPrintable(error));
+    QCOMPARE(id.settingsKey(), QStringLiteral("1234-abcd"));
+    QCOMPARE(saved->axis, 2);
+    QCOMPARE(saved->range.rawReleased, 29500);
+    QCOMPARE(saved->range.rawPressed, -30500);
+  }
+
+  // A saved calibration that someone edited badly is not used, and the sentence says where it is.
+  void wrongSavedCalibrationIsReported() {
+    QTemporaryDir dir;
+    QSettings settings(dir.filePath(QStringLiteral("devices.ini")), QSettings::IniFormat);
+    PedalSettings saved(settings);
+    settings.setValue(PedalSettings::calibrationKey(QStringLiteral("06a3-0763")),
+                      QStringLiteral("{\"axis\": 0, \"rest\": 100, \"press\": 200}"));
+    QString error;
+    QVERIFY(!saved.calibration(QStringLiteral("06a3-0763"), &error));
+    QVERIFY2(error.contains(QLatin1String("moved only 100")) && error.contains(settings.fileName()), qPrintable(error));
+    settings.setValue(PedalSettings::calibrationKey(QStringLiteral("06a3-0763")), QStringLiteral("{\"axis\": -1}"));
+    QVERIFY(!saved.calibration(QStringLiteral("06a3-0763"), &error));
+    QVERIFY2(error.contains(QLatin1String("\"axis\"")), qPrintable(error));
+    JoystickMapping m = saved.apply(QStringLiteral("06a3-0763"), {}, &error);
+    QCOMPARE(m.speedAxis, 0);
+    QVERIFY(m.calibration == JoystickCalibration{});
   }
 };
 
