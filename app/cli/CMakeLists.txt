@@ -20,6 +20,7 @@ add_library(fivrs_cli_commands STATIC
   DrillCommand.cpp DrillCommand.h
   ReplayCommand.cpp ReplayCommand.h
   MetricsCommand.cpp MetricsCommand.h
+  ReferenceCommand.cpp ReferenceCommand.h
   StudyTable.cpp StudyTable.h StudyCommand.cpp StudyCommand.h
   ReportCommand.cpp ReportCommand.h)
 fivrs_module_headers(fivrs_cli_commands app/cli)

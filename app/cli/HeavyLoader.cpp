@@ -13,7 +13,7 @@ namespace fivrs::cli {
 
 bool isHeavyCommand(const std::string& command) {
   return command == "render" || command == "drill" || command == "replay" || command == "metrics" || command == "study" ||
-         command == "report";
+         command == "report" || command == "reference";
 }
 
 int runHeavyCommand(const std::string& command, const std::vector<std::string>& args) {

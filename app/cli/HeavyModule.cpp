@@ -9,6 +9,7 @@
 #include "DrillCommand.h"
 #include "HeavyCommands.h"
 #include "MetricsCommand.h"
+#include "ReferenceCommand.h"
 #include "RenderCommand.h"
 #include "ReportCommand.h"
 #include "ReplayCommand.h"
@@ -26,6 +27,7 @@ extern "C" __attribute__((visibility("default"))) int fivrs_cli_run_heavy(const 
     if (name == "metrics") return runMetrics(args);
     if (name == "study") return runStudy(args);
     if (name == "report") return runReport(args);
+    if (name == "reference") return runReference(args);
     return fail("unknown command '" + name + "'; see fivrs-cli --help");
   } catch (const std::bad_alloc&) {
     return fail("out of memory while running '" + name + "'; close other programs or use a smaller data set");

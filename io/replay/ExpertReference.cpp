@@ -66,13 +66,17 @@ std::shared_ptr<Volume> buildExpertReference(const std::vector<std::string>& pat
   return builder.reference();
 }
 
-bool saveExpertReference(const Volume& reference, const std::string& path, std::string* error) {
-  const std::string ending = ".nrrd", seg = ".seg.nrrd";
+std::string expertReferencePathProblem(const std::string& path) {
   const auto endsWith = [&](const std::string& e) {
     return path.size() >= e.size() && path.compare(path.size() - e.size(), e.size(), e) == 0;
   };
-  if (!endsWith(ending) || endsWith(seg)) {
-    if (error) *error = "'" + path + "': an expert reference is written as a plain .nrrd file (float32 fractions); name it EXPERT.nrrd";
+  if (endsWith(".nrrd") && !endsWith(".seg.nrrd")) return {};
+  return "'" + path + "': an expert reference is written as a plain .nrrd file (float32 fractions); name it EXPERT.nrrd";
+}
+
+bool saveExpertReference(const Volume& reference, const std::string& path, std::string* error) {
+  if (const std::string problem = expertReferencePathProblem(path); !problem.empty()) {
+    if (error) *error = problem;
     return false;
   }
   Dataset d;

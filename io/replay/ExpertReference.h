@@ -37,6 +37,10 @@ class ExpertReferenceBuilder {
 std::shared_ptr<Volume> buildExpertReference(const std::vector<std::string>& recordings,
                                              std::vector<std::string>* warnings = nullptr);
 
+// Why `path` cannot name a reference ("" when it can): a reference is a plain .nrrd, not a
+// .seg.nrrd or another format. Lets a command refuse before reading any recording.
+std::string expertReferencePathProblem(const std::string& path);
+
 // Writes the reference as a float32 .nrrd (the NRRD writer: LPS, space directions and origin of
 // the grid). False with *error saying which file and what to do.
 bool saveExpertReference(const Volume& reference, const std::string& path, std::string* error);

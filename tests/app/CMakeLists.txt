@@ -9,6 +9,8 @@ target_compile_definitions(test_drill_session_haptic PRIVATE FIVRS_STANDIN_HD="$
 fivrs_add_test(test_cli_drill SOURCES test_cli_drill.cpp LIBS fivrs_cli_commands nlohmann_json::nlohmann_json GUI)
 # fivrs-cli study over three recorded sessions, in-process.
 fivrs_add_test(test_cli_study SOURCES test_cli_study.cpp LIBS fivrs_cli_commands nlohmann_json::nlohmann_json)
+# fivrs-cli reference and metrics --reference on drilled blocks and on ear3, in-process.
+fivrs_add_test(test_cli_reference SOURCES test_cli_reference.cpp LIBS fivrs_cli_commands nlohmann_json::nlohmann_json)
 fivrs_add_test(test_metrics_dock SOURCES test_metrics_dock.cpp LIBS fivrs_app GUI)
 fivrs_add_test(test_run_responsively SOURCES test_run_responsively.cpp LIBS fivrs_app GUI)
 # Replay: the incremental carving against removedMaskAt, headless; the Recordings dock under Xvfb.
