@@ -73,6 +73,11 @@ DrillDock::DrillDock(DrillSession* session, DrillSoundPlayer* sound, QWidget* pa
   distanceFixture_->setToolTip(tr("A force pushes the drill away from a critical structure once the burr is this close "
                                   "(measured by distance, before the burr touches it)"));
   form->addRow(tr("Fixture by distance"), distanceFixture_);
+  ctDensity_ = new QCheckBox(tr("Bone hardness from the CT's density"), this);
+  ctDensity_->setChecked(session_->parameters().hardnessFromCt);
+  ctDensity_->setToolTip(tr("Where a CT lies under the segmentation, cortical bone is harder than trabecular bone and "
+                            "air cells give way; off: every voxel of a segment is as hard as the segment"));
+  form->addRow(ctDensity_);
   mute_ = new QCheckBox(tr("Mute drill sound"), this);
   if (!sound_ || !sound_->available()) {
     mute_->setEnabled(false);
@@ -159,6 +164,7 @@ DrillDock::DrillDock(DrillSession* session, DrillSoundPlayer* sound, QWidget* pa
   connect(speed_, &QSlider::valueChanged, this, [this](int v) { session_->mixer()->setDefaultSpeed(v / 100.0); });
   connect(margin_, &QDoubleSpinBox::valueChanged, this, &DrillDock::applyParameters);
   connect(fixture_, &QCheckBox::toggled, this, &DrillDock::applyParameters);
+  connect(ctDensity_, &QCheckBox::toggled, this, &DrillDock::applyParameters);
   connect(distanceFixture_, &QDoubleSpinBox::valueChanged, this, &DrillDock::applyParameters);
   connect(mute_, &QCheckBox::toggled, this, [this](bool m) { if (sound_) sound_->setMuted(m); });
   connect(undo_, &QPushButton::clicked, session_, &DrillSession::undoStroke);
@@ -196,6 +202,7 @@ void DrillDock::applyParameters() {
   sim::DrillParameters p = session_->parameters();
   p.criticalMarginMm = margin_->value();
   p.virtualFixture = fixture_->isChecked();
+  p.hardnessFromCt = ctDensity_->isChecked();
   p.distanceFixtureMm = distanceFixture_->value();
   session_->setParameters(p);
 }

@@ -58,6 +58,7 @@ class DrillDock : public QWidget {
   QSlider* speed_;
   QDoubleSpinBox* margin_;
   QCheckBox* fixture_;
+  QCheckBox* ctDensity_;  // DrillParameters::hardnessFromCt
   QDoubleSpinBox* distanceFixture_;  // DrillParameters::distanceFixtureMm (0: off)
   QCheckBox* mute_;
   QCheckBox* record_;

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "CliFail.h"
+#include "core/SegmentationResampler.h"
 #include "io/DataSource.h"
 #include "io/DatasetWriter.h"
 #include "engine/DrillEngine.h"
@@ -16,19 +17,22 @@
 #include "sim/Scenario.h"
 
 const char* const kDrillUsage =
-    "  drill PATH --scenario SCENARIO.json --out DIR [--realtime] [--save-result FILE.seg.nrrd]\n"
-    "        [--batch-seconds S] [--participant ID] [--ct-materials TABLE.json] [--json]\n"
+    "  drill PATH --scenario SCENARIO.json --out DIR [--segmentation FILE.seg.nrrd] [--realtime]\n"
+    "        [--save-result FILE.seg.nrrd]\n"
+    "        [--batch-seconds S] [--participant ID] [--ct-materials TABLE.json] [--uniform-hardness] [--json]\n"
     "                                      run a scripted drilling session headless and record it\n"
-    "                                      (a CT without segmentation is drilled from its densities)\n";
+    "                                      (a CT without segmentation is drilled from its densities;\n"
+    "                                      --segmentation puts one made on the CT PATH onto it, and bone\n"
+    "                                      hardness then follows the CT's density unless --uniform-hardness)\n";
 
 namespace {
 
 using fivrs::cli::fail;
 
 struct DrillOptions {
-  std::string path, scenario, out, saveResult, participant = "anonymous", ctMaterials;
+  std::string path, scenario, out, saveResult, participant = "anonymous", ctMaterials, segmentation;
   double batchSeconds = 30.0;
-  bool realtime = false, json = false;
+  bool realtime = false, json = false, uniformHardness = false;
 };
 
 bool parse(const std::vector<std::string>& args, DrillOptions* o, std::string* error) {
@@ -44,6 +48,7 @@ bool parse(const std::vector<std::string>& args, DrillOptions* o, std::string* e
     else if (a == "--save-result") { if (!value(&o->saveResult)) return false; }
     else if (a == "--participant") { if (!value(&o->participant)) return false; }
     else if (a == "--ct-materials") { if (!value(&o->ctMaterials)) return false; }
+    else if (a == "--segmentation") { if (!value(&o->segmentation)) return false; }
     else if (a == "--batch-seconds") {
       std::string v;
       if (!value(&v)) return false;
@@ -51,6 +56,7 @@ bool parse(const std::vector<std::string>& args, DrillOptions* o, std::string* e
       if (!(o->batchSeconds >= 1)) { *error = "--batch-seconds must be a number of seconds >= 1"; return false; }
     }
     else if (a == "--realtime") o->realtime = true;
+    else if (a == "--uniform-hardness") o->uniformHardness = true;
     else if (a == "--json") o->json = true;
     else if (!a.empty() && a[0] == '-') { *error = "unknown option '" + a + "' for drill; see fivrs-cli --help"; return false; }
     else if (o->path.empty()) o->path = a;
@@ -72,6 +78,19 @@ int runDrill(const std::vector<std::string>& args) {
   const fivrs::sim::Scenario scenario = fivrs::sim::loadScenario(o.scenario);
   const fivrs::LoadResult loaded = fivrs::loadDataSource(o.path);
   if (!loaded.ok()) return fail(loaded.error.empty() ? "no volume could be loaded from '" + o.path + "'" : loaded.error);
+  std::shared_ptr<const fivrs::Dataset> anatomy = loaded.datasets.front();
+  if (!o.segmentation.empty()) {
+    // The scan PATH with the segmentation shown on it, as the workstation's "open segmentation".
+    const fivrs::LoadResult seg = fivrs::loadDataSource(o.segmentation);
+    if (!seg.ok()) return fail(seg.error.empty() ? "no segmentation could be loaded from '" + o.segmentation + "'" : seg.error);
+    auto paired = std::make_shared<fivrs::Dataset>(*anatomy);
+    std::string why;
+    if (!fivrs::attachSegmentation(*paired, *seg.datasets.front(), &why))
+      return fail("'" + o.segmentation + "' cannot be put on '" + o.path + "': " + why);
+    for (const fivrs::Warning& w : paired->warnings)
+      if (w.code == "resampled") std::cerr << "warning: '" << o.segmentation << "': " << w.message << "\n";
+    anatomy = paired;
+  }
 
   std::error_code ec;
   std::filesystem::create_directories(o.out, ec);
@@ -85,7 +104,9 @@ int runDrill(const std::vector<std::string>& args) {
     const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     if (!fivrs::sim::CtMaterialTable::fromJson(text, &table, &why)) return fail("'" + o.ctMaterials + "': " + why);
   }
-  auto engine = fivrs::engine::DrillEngine::create(loaded.datasets.front(), {}, &why, &table);
+  fivrs::sim::DrillParameters parameters;
+  parameters.hardnessFromCt = !o.uniformHardness;
+  auto engine = fivrs::engine::DrillEngine::create(anatomy, parameters, &why, &table);
   if (!engine) return fail("'" + o.path + "': " + why);
   if (!engine->knowsCriticalStructures())
     std::cerr << "warning: '" << o.path << "': "
@@ -123,6 +144,7 @@ int runDrill(const std::vector<std::string>& args) {
   j["removed_volume_mm3"] = summary.removedVolumeMm3;
   j["warnings"] = summary.warnings;
   j["max_force_n"] = summary.maxForceN;
+  j["hardness_from_ct"] = parameters.hardnessFromCt && !engine->simulation().material().densityScale().empty();
   j["ticks"] = summary.ticks;
   j["files"] = files;
   if (o.json) {

@@ -76,6 +76,10 @@ bool DrillSession::start(QString* error) {
   emit eventLogged(tr("Drilling session started on %1 (drill off; Space or the pedal turns it on).")
                        .arg(QString::fromStdString(dataset_->name)));
   if (!knowsCriticalStructures()) emit eventLogged(noCriticalNotice());
+  if (!engine_->simulation().material().densityScale().empty())
+    emit eventLogged(params_.hardnessFromCt
+                         ? tr("Bone hardness follows the CT's density: cortex is harder than trabecular bone, air cells give way.")
+                         : tr("Bone hardness is per segment: the CT's density is not used (Drill dock)."));
   return true;
 }
 

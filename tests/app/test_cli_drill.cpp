@@ -176,6 +176,68 @@ class TestCliDrill : public QObject {
              broken.err.c_str());
   }
 
+  void drillsTheRealChestCtUnderItsSegmentationByDensity() {
+    // 3D Slicer's segmentation made on CTChest4, put on it with --segmentation: a 6 mm burr from
+    // behind into the thoracic spine cuts bone whose hardness follows the CT (hardness_from_ct),
+    // and --uniform-hardness, which gives every voxel its segment's hardness, removes another
+    // volume with the same stroke.
+    const std::string dir = std::string(FIVRS_SHARED_DATA_DIR) + "/slicer-segmentation/";
+    const fivrs::LoadResult seg = fivrs::loadDataSource(dir + "Segmentation.seg.nrrd");
+    QVERIFY2(seg.ok(), seg.error.c_str());
+    const fivrs::Dataset& labels = *seg.datasets.front();
+    int spine = -1;
+    for (const fivrs::Segment& s : labels.segmentation->segments())
+      if (s.name == "thoracic vertebral column") spine = s.labelValue;
+    QVERIFY(spine > 0);
+    // The spine's centre (LPS), and a stroke to it from 60 mm behind (posterior is +y in LPS).
+    const fivrs::ImageGeometry& g = labels.geometry();
+    double c[3] = {0, 0, 0};
+    std::size_t n = 0;
+    const uint8_t* lab = labels.segmentation->layer(0).data<uint8_t>();
+    for (int k = 0; k < g.dims[2]; ++k)
+      for (int j = 0; j < g.dims[1]; ++j)
+        for (int i = 0; i < g.dims[0]; ++i)
+          if (lab[g.linearIndex(i, j, k)] == spine) {
+            const fivrs::Vec3 p = g.indexToPhysical({double(i), double(j), double(k)});
+            for (int a = 0; a < 3; ++a) c[a] += p[a];
+            ++n;
+          }
+    QVERIFY(n > 100);
+    for (double& x : c) x /= double(n);
+    {
+      QFile s(QString::fromStdString(path("spine.json")));
+      QVERIFY(s.open(QIODevice::WriteOnly));
+      s.write(QString(R"({"rate_hz": 1000, "waypoints": [
+        {"t": 0, "tip": [%1, %2, %3], "axis": [0, 1, 0], "drill_on": true, "burr_mm": 6, "burr_type": "cutting", "speed": 1},
+        {"t": 6, "tip": [%1, %4, %3], "drill_on": true, "speed": 1},
+        {"t": 6.5, "tip": [%1, %4, %3], "drill_on": false, "speed": 0}]})")
+                  .arg(c[0]).arg(c[1] + 60).arg(c[2]).arg(c[1])
+                  .toUtf8());
+    }
+    auto drill = [&](const char* out, bool uniform) {
+      std::vector<std::string> args{dir + "CTChest4.nrrd", "--segmentation", dir + "Segmentation.seg.nrrd", "--scenario",
+                                    path("spine.json"), "--out", path(out), "--json"};
+      if (uniform) args.push_back("--uniform-hardness");
+      return capture([&] { return runDrill(args); });
+    };
+    const Run byDensity = drill("spine-density", false), uniform = drill("spine-uniform", true);
+    QVERIFY2(byDensity.rc == 0 && uniform.rc == 0, (byDensity.err + uniform.err).c_str());
+    const auto a = nlohmann::json::parse(byDensity.out), b = nlohmann::json::parse(uniform.out);
+    QVERIFY2(a["hardness_from_ct"].get<bool>() && !b["hardness_from_ct"].get<bool>(), (byDensity.out + uniform.out).c_str());
+    QVERIFY2(a["removed"].contains("thoracic vertebral column"), byDensity.out.c_str());
+    const double boneA = a["removed"]["thoracic vertebral column"]["volume_mm3"].get<double>();
+    const double boneB = b["removed"]["thoracic vertebral column"]["volume_mm3"].get<double>();
+    qInfo("spine removed: %.1f mm3 with the CT's density, %.1f mm3 uniform", boneA, boneB);
+    QVERIFY2(boneA > 0 && std::abs(boneA / boneB - 1) > 0.01, qPrintable(QString("%1 vs %2 mm3").arg(boneA).arg(boneB)));
+
+    const Run wrong = capture([&] {
+      return runDrill({dir + "CTChest4.nrrd", "--segmentation", path("missing.seg.nrrd"), "--scenario", path("spine.json"),
+                       "--out", path("spine-x")});
+    });
+    QCOMPARE(wrong.rc, 2);
+    QVERIFY2(wrong.err.find("missing.seg.nrrd") != std::string::npos, wrong.err.c_str());
+  }
+
   void badInputIsOneErrorLine() {
     const Run noScenario = capture([&] { return runDrill({path("block.seg.nrrd"), "--out", path("x")}); });
     QCOMPARE(noScenario.rc, 2);
