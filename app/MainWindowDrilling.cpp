@@ -56,6 +56,7 @@ MainWindow::DrillingPanels MainWindow::buildDrilling() {
   devicesPanel->setBackendText(drillDevices_->monitor()->backendDescription());
   connect(drillDevices_->monitor(), &devices::DeviceMonitor::hapticStatusChanged, devicesPanel, &DevicesPanel::setHapticStatus);
   devicesPanel->setHapticStatus(drillDevices_->monitor()->hapticStatus());
+  devicesPanel->setMonitor(drillDevices_->monitor());
 
   auto* dock = new DrillDock(drillSession_, sound_, this);
   connect(dock, &DrillDock::saveRequested, this, &MainWindow::saveDrilledWithDialog);

@@ -10,6 +10,7 @@ add_library(fivrs_widgets STATIC
   RenderingPanel.cpp
   DevicesPanel.cpp DevicesPanel.h
   HapticWorkspaceBox.cpp HapticWorkspaceBox.h
+  PedalBox.cpp PedalBox.h
   FrameMirror.cpp FrameMirror.h
   Bind.h)
 fivrs_module_headers(fivrs_widgets widgets)

@@ -8,6 +8,7 @@
 #include <QVBoxLayout>
 
 #include "HapticWorkspaceBox.h"
+#include "PedalBox.h"
 #include "devices/DevicesModel.h"
 #include "devices/InputMixer.h"
 
@@ -31,6 +32,8 @@ DevicesPanel::DevicesPanel(devices::DevicesModel* model, devices::InputMixer* mi
   table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   table_->horizontalHeader()->setStretchLastSection(true);
   layout->addWidget(table_, 1);
+  pedals_ = new PedalBox(model, this);
+  layout->addWidget(pedals_);
   haptic_ = new QLabel(this);
   haptic_->setObjectName("devices-haptic-status");
   haptic_->setWordWrap(true);
@@ -57,6 +60,8 @@ DevicesPanel::DevicesPanel(devices::DevicesModel* model, devices::InputMixer* mi
 }
 
 void DevicesPanel::setBackendText(const QString& text) { backend_->setText(text); }
+
+void DevicesPanel::setMonitor(devices::DeviceMonitor* monitor) { pedals_->setMonitor(monitor); }
 
 void DevicesPanel::setHapticStatus(const QStringList& lines) { haptic_->setText(lines.join(QLatin1Char('\n'))); }
 

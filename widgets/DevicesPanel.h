@@ -1,6 +1,7 @@
 #pragma once
 // The Devices dock: every input device with its status, the drill's safety status line (which
-// says when a pedal or haptic device went away), the haptic device's workspace, and a drill
+// says when a pedal or haptic device went away), the joystick pedals (unused joysticks to assign,
+// calibration: PedalBox), the haptic device's workspace, and a drill
 // toggle button for machines without a pedal. A thin view on devices::DevicesModel and devices::InputMixer.
 #include <QWidget>
 
@@ -9,6 +10,7 @@ class QPushButton;
 class QTableView;
 
 namespace fivrs::devices {
+class DeviceMonitor;
 class DevicesModel;
 class InputMixer;
 }  // namespace fivrs::devices
@@ -16,6 +18,7 @@ class InputMixer;
 namespace fivrs {
 
 class HapticWorkspaceBox;
+class PedalBox;
 
 class DevicesPanel : public QWidget {
   Q_OBJECT
@@ -28,6 +31,9 @@ class DevicesPanel : public QWidget {
   // One line per haptic back-end (DeviceMonitor::hapticStatusChanged): its device, or why none.
   void setHapticStatus(const QStringList& lines);
   QLabel* hapticStatusLabel() const { return haptic_; }
+  // The monitor whose unused joysticks the pedal box lists (not owned).
+  void setMonitor(devices::DeviceMonitor* monitor);
+  PedalBox* pedals() const { return pedals_; }
 
   QTableView* table() const { return table_; }
   QLabel* statusLabel() const { return status_; }
@@ -44,6 +50,7 @@ class DevicesPanel : public QWidget {
   QLabel* haptic_;
   QPushButton* drillButton_;
   HapticWorkspaceBox* workspace_;
+  PedalBox* pedals_;
 };
 
 }  // namespace fivrs
