@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "io/recording/Recording.h"
+#include "sim/metrics/FinalProduct.h"
 #include "sim/metrics/SessionMetrics.h"
 
 namespace fivrs::report {
@@ -59,6 +60,10 @@ struct ReportContent {
   std::vector<StructureSummary> structures;
   std::vector<CriticalEvent> events;
   std::size_t referenceSessions = 0;
+  // Against the cavity at least half of the reference sessions on this anatomy removed
+  // (io/replay/ExpertReference.h); empty without such sessions.
+  std::optional<sim::FinalProductScore> finalProduct;
+  std::size_t finalProductSessions = 0;
   std::vector<std::string> notes;  // what the reader should know (references skipped...)
 };
 

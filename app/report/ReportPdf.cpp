@@ -113,6 +113,23 @@ void drawRangeBar(QPainter& p, const QRectF& r, const ReferenceRange& ref, doubl
   p.restore();
 }
 
+// The cavity against the reference sessions' (the tb_skills_analysis metrics' final-product companion).
+void finalProduct(PageFlow& flow, const ReportContent& c) {
+  if (!c.finalProduct) return;
+  const sim::FinalProductScore& s = *c.finalProduct;
+  flow.heading("Final product", 1.2);
+  flow.paragraph(QString("The removed volume against the expert cavity: the voxels at least half of the %1 reference "
+                         "session(s) on this anatomy removed.")
+                     .arg(c.finalProductSessions));
+  std::vector<QStringList> rows{{"Measure", "This session"},
+                                {"Dice with the expert cavity", fixed(s.dice, 3)},
+                                {"Removed outside it", withUnit(s.removedOutsideMm3, "mm\u00b3")},
+                                {"Expert cavity", withUnit(s.expertVolumeMm3, "mm\u00b3")}};
+  // Segment names can be long (Superior_Vestibular_Nerve): a wide first column.
+  for (const auto& [name, mm] : s.closestCriticalMm) rows.push_back({"Closest approach: " + text(name), fixed(mm, 2) + " mm"});
+  flow.table({0.6, 0.4}, rows);
+}
+
 void headerAndMetrics(PageFlow& flow, const ReportContent& c) {
   flow.heading("Drilling session report", 1.8);
   flow.table({0.25, 0.75}, {{"", ""},
@@ -153,6 +170,7 @@ void headerAndMetrics(PageFlow& flow, const ReportContent& c) {
                      withUnit(r.volumeMm3, "mm\u00b3"), ""});
     flow.table({0.4, 0.2, 0.2, 0.2}, seg);
   }
+  finalProduct(flow, c);
 }
 
 void plots(PageFlow& flow, const ReportContent& c) {

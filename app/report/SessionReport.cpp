@@ -10,6 +10,7 @@
 #include "ReportContent.h"
 #include "ReportPdf.h"
 #include "io/recording/SessionReader.h"
+#include "io/replay/ExpertReference.h"
 #include "io/replay/RecordingMetrics.h"
 
 namespace fivrs::report {
@@ -73,11 +74,18 @@ ReportOutcome writeSessionReport(const ReportRequest& request) {
         return outcome;
       }
       std::vector<sim::SessionMetrics> references;
+      // The final product's expert cavity: only the references drilled on this session's anatomy.
+      recording::ExpertReferenceBuilder experts;
+      std::size_t otherAnatomy = 0;
       for (const std::string& path : findSessions(request.references)) {
         try {
           const recording::Recording r = recording::readRecording(path);
           if (r.meta.sessionId == rec.meta.sessionId && r.files == rec.files) continue;  // the session itself
           references.push_back(metricsOf(r));
+          if (r.meta.anatomySha256 == rec.meta.anatomySha256 && r.meta.geometry.sameGrid(rec.meta.geometry))
+            experts.add(r, path);
+          else
+            ++otherAnatomy;
         } catch (const std::exception& e) {
           outcome.warnings.push_back(std::string("reference skipped: ") + e.what());
         }
@@ -87,6 +95,14 @@ ReportOutcome writeSessionReport(const ReportRequest& request) {
         return outcome;
       }
       addReferences(content, references);
+      if (experts.sessions() > 0) {
+        content.finalProduct = recording::finalProductOf(rec, *experts.reference(), request.references);
+        content.finalProductSessions = experts.sessions();
+        for (const std::string& n : content.finalProduct->notes) content.notes.push_back("Final product: " + n + ".");
+      }
+      if (otherAnatomy > 0)
+        content.notes.push_back(std::to_string(otherAnatomy) + " reference session(s) drilled another anatomy: in the "
+                                "metrics' ranges, not in the final product's expert cavity.");
     }
     const std::vector<ReportPicture> pics = pictures(rec, request.anatomy, outcome.warnings);
     for (const std::string& w : outcome.warnings) content.notes.push_back(w);

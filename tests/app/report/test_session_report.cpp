@@ -15,6 +15,7 @@
 #include "app/report/SessionReport.h"
 #include "core/RemovedVolume.h"
 #include "io/recording/SessionReader.h"
+#include "io/replay/ExpertReference.h"
 #include "io/replay/RecordingMetrics.h"
 
 using namespace fivrs;
@@ -162,6 +163,17 @@ class TestSessionReport : public QObject {
     for (const char* expected : {"P07", "block.seg.nrrd", "Path length", "Reference", "Facial nerve", "warning",
                                  "Force on the burr", "Distance to the nearest critical structure"})
       QVERIFY2(text.contains(expected), expected);
+    // The final product against the two references' cavity, as metrics --reference computes it.
+    recording::ExpertReferenceBuilder experts;
+    for (const std::string& s : report::findSessions(references_.toStdString())) experts.add(recording::readRecording(s), s);
+    const sim::FinalProductScore score =
+        recording::finalProductOf(recording::readRecording(recording_.toStdString()), *experts.reference(), "refs");
+    QVERIFY(score.dice > 0 && score.dice < 1);
+    QCOMPARE(score.closestCriticalMm.size(), std::size_t(1));
+    const QRegularExpression dice("Dice with the expert cavity\\s+" + QRegularExpression::escape(QString::number(score.dice, 'f', 3)));
+    QVERIFY2(text.contains(dice), qPrintable(text));
+    QVERIFY(text.simplified().contains("2 reference session(s) on this anatomy"));
+    QVERIFY(text.contains("Closest approach: Facial nerve"));
   }
 
   void badInputSaysWhatIsWrong() {
