@@ -257,6 +257,29 @@ bool DeviceMonitor::useJoystickAsPedal(const QString& node, QString* error) {
   return true;
 }
 
+bool DeviceMonitor::isAssigned(const JoystickPedal& pedal) {
+  const JoystickIdentity& id = pedal.identity();
+  return !id.node.isEmpty() && !findKnownJoystickPedal(id.vendorId, id.productId);
+}
+
+bool DeviceMonitor::stopUsingAsPedal(JoystickPedal* pedal, QString* error) {
+  const qsizetype index = pedal ? devices_.indexOf(pedal) : -1;  // a null QPointer matches a gone device
+  QString why;
+  if (!pedal || index < 0) why = tr("That pedal is not one the device monitor found.");
+  else if (!isAssigned(*pedal))
+    why = tr("'%1' is a known foot pedal (%2): it is always used as one.").arg(pedal->displayName(), pedal->identity().usbIdText());
+  if (!why.isEmpty()) {
+    if (error) *error = why;
+    return false;
+  }
+  PedalSettings(*PedalSettings::openShared()).setUseAsPedal(pedal->identity().settingsKey(), false);
+  devices_.removeAt(index);
+  pedal->markDisconnected(tr("no longer used as a pedal"));
+  pedal->deleteLater();
+  scanJoysticks();  // its node is an unused joystick now
+  return true;
+}
+
 void DeviceMonitor::markMissing() {
   for (const auto& d : devices_) {
     if (!d || d->connectionState() == ConnectionState::Disconnected) continue;

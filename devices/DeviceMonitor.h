@@ -69,6 +69,11 @@ class DeviceMonitor : public QObject {
   // The user's "Use as pedal" for an unused joystick: saved for that device (PedalSettings) and
   // adopted at once. False, with the reason, when `node` is not an unused joystick (any more).
   bool useJoystickAsPedal(const QString& node, QString* error = nullptr);
+  // The reverse, for a joystick the user assigned: forgotten, closed (the mixer stops the drill as
+  // for an unplug), destroyed, and listed as unused again. A known pedal is always a pedal: false.
+  bool stopUsingAsPedal(JoystickPedal* pedal, QString* error = nullptr);
+  // Whether `pedal` is a pedal only because the user assigned it.
+  static bool isAssigned(const JoystickPedal& pedal);
   // One line per haptic back-end: its device's name, or why there is none ("The OpenHaptics
   // library 'libHD.so' could not be loaded ... set FIVRS_HD_LIBRARY ...").
   QStringList hapticStatus() const { return hapticStatus_; }

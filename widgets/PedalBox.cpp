@@ -24,7 +24,10 @@ PedalBox::PedalBox(devices::DevicesModel* model, QWidget* parent)
   unusedLayout_ = new QVBoxLayout;
   layout->addLayout(unusedLayout_);
 
-  auto* form = new QFormLayout;
+  // Shown only while there is a joystick pedal; the state line below says what to do otherwise.
+  calibration_ = new QWidget(this);
+  auto* form = new QFormLayout(calibration_);
+  form->setContentsMargins(0, 0, 0, 0);
   pedal_ = new QComboBox(this);
   pedal_->setObjectName("pedal-choice");
   form->addRow(tr("Joystick pedal"), pedal_);
@@ -42,23 +45,30 @@ PedalBox::PedalBox(devices::DevicesModel* model, QWidget* parent)
   captureRest_->setToolTip(tr("Foot off the pedal, then click"));
   capturePress_ = new QPushButton(tr("Capture full press"), this);
   capturePress_->setToolTip(tr("Press the pedal fully and hold it, then click (Space or Enter if your hands are busy)"));
+  stopUsing_ = new QPushButton(tr("Stop using as pedal"), this);
+  stopUsing_->setToolTip(tr("For a joystick you assigned: it goes back to the unused joysticks"));
   buttons->addWidget(captureRest_);
   buttons->addWidget(capturePress_);
+  buttons->addWidget(stopUsing_);
   form->addRow(buttons);
+  layout->addWidget(calibration_);
   state_ = new QLabel(this);
   state_->setObjectName("pedal-state");
   state_->setWordWrap(true);
-  form->addRow(state_);
+  layout->addWidget(state_);
   error_ = new QLabel(this);
   error_->setWordWrap(true);
   error_->setStyleSheet(QStringLiteral("color: #c62828;"));
-  form->addRow(error_);
-  layout->addLayout(form);
+  layout->addWidget(error_);
 
   connect(pedal_, &QComboBox::currentIndexChanged, this, &PedalBox::choosePedal);
   connect(axis_, &QSpinBox::valueChanged, calibrator_, &devices::PedalCalibrator::setAxis);
   connect(captureRest_, &QPushButton::clicked, this, [this] { capture(true); });
   connect(capturePress_, &QPushButton::clicked, this, [this] { capture(false); });
+  connect(stopUsing_, &QPushButton::clicked, this, [this] {
+    QString error;
+    if (!monitor_ || !monitor_->stopUsingAsPedal(calibrator_->pedal(), &error)) error_->setText(error);
+  });
   connect(calibrator_, &devices::PedalCalibrator::changed, this, &PedalBox::refreshLive);
   if (model_) {
     connect(model_, &QAbstractItemModel::rowsInserted, this, &PedalBox::listPedals);
@@ -146,6 +156,8 @@ void PedalBox::refreshLive() {
   const bool usable = p && p->isConnected();
   for (QWidget* w : {static_cast<QWidget*>(axis_), static_cast<QWidget*>(captureRest_), static_cast<QWidget*>(capturePress_)})
     w->setEnabled(usable);
+  stopUsing_->setEnabled(p && monitor_ && devices::DeviceMonitor::isAssigned(*p));
+  calibration_->setVisible(p != nullptr);
   if (!p) {
     live_->setValue(live_->minimum());
     state_->setText(tr("No joystick pedal: a known USB pedal appears here when plugged in, another joystick once "

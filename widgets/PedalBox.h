@@ -42,6 +42,7 @@ class PedalBox : public QWidget {
   QProgressBar* liveBar() const { return live_; }
   QPushButton* captureRestButton() const { return captureRest_; }
   QPushButton* capturePressButton() const { return capturePress_; }
+  QPushButton* stopUsingButton() const { return stopUsing_; }
   QLabel* stateLabel() const { return state_; }
   devices::PedalCalibrator* calibrator() const { return calibrator_; }
   // Reads the pedal and refreshes the bar and the text now (the box does it every 50 ms).
@@ -65,6 +66,8 @@ class PedalBox : public QWidget {
   QProgressBar* live_;
   QPushButton* captureRest_;
   QPushButton* capturePress_;
+  QPushButton* stopUsing_;
+  QWidget* calibration_;
   QLabel* state_;
   QLabel* error_;
   QTimer timer_;

@@ -201,6 +201,11 @@ class TestDevicesMonitor : public QObject {
     QCOMPARE(pedal->identity().usbIdText(), QStringLiteral("044f:b679"));
     QVERIFY2(pedal->displayName().contains(QLatin1String("Thrustmaster")), qPrintable(pedal->displayName()));
     QCOMPARE(pedal->mapping().speedAxis, 0);
+    QVERIFY(!DeviceMonitor::isAssigned(*pedal));
+    QString error;
+    QVERIFY(!monitor.stopUsingAsPedal(pedal, &error));  // a known pedal is always one
+    QVERIFY2(error.contains(QLatin1String("044f:b679")), qPrintable(error));
+    QVERIFY(pedal->isConnected());
 
     sim::LatestValue<sim::DrillInput> out;
     InputMixer mixer(&out);

@@ -128,6 +128,18 @@ class TestPedalBox : public QObject {
     QCOMPARE(c->axis, 1);
     QCOMPARE(c->range.rawReleased, 31000);
     QCOMPARE(c->range.rawPressed, -32000);
+
+    // Stop using it: forgotten, gone from the table and the choice, listed as unused again.
+    QVERIFY(box.stopUsingButton()->isEnabled());
+    QPointer<JoystickPedal> gone(pedal);
+    box.stopUsingButton()->click();
+    QTRY_VERIFY(!gone);
+    QCOMPARE(model.rowCount(), 0);
+    QCOMPARE(box.pedalChoice()->count(), 0);
+    QTRY_COMPARE(box.unusedLabels().size(), qsizetype(1));
+    QVERIFY(!saved.useAsPedal(QStringLiteral("046d-c21d")));
+    monitor.rescan();
+    QCOMPARE(model.rowCount(), 0);
     monitor.stop();
     ::close(writer);
   }
