@@ -39,7 +39,7 @@ int runReference(const std::vector<std::string>& args) {
   }
   for (const std::string& w : warnings) std::cerr << "warning: " << w << "\n";
   std::string error;
-  if (!fivrs::recording::saveExpertReference(*reference, out, &error)) return fail(error);
+  if (!fivrs::recording::saveExpertReference(reference, out, &error)) return fail(error);
   std::cout << out << "\n";
   return 0;
 }

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <limits>
 #include <stdexcept>
 
@@ -48,8 +47,7 @@ void ExpertReferenceBuilder::add(const Recording& rec, const std::string& source
 std::shared_ptr<Volume> ExpertReferenceBuilder::reference() const {
   if (!frequency_) throw std::logic_error("an expert reference needs at least one recording");
   auto volume = std::make_shared<Volume>(frequency_->geometry(), ScalarType::Float32);
-  const std::vector<float> f = frequency_->fractions();
-  std::memcpy(volume->data<float>(), f.data(), f.size() * sizeof(float));
+  frequency_->fractionsInto(volume->data<float>());
   return volume;
 }
 
@@ -74,14 +72,14 @@ std::string expertReferencePathProblem(const std::string& path) {
   return "'" + path + "': an expert reference is written as a plain .nrrd file (float32 fractions); name it EXPERT.nrrd";
 }
 
-bool saveExpertReference(const Volume& reference, const std::string& path, std::string* error) {
+bool saveExpertReference(const std::shared_ptr<Volume>& reference, const std::string& path, std::string* error) {
   if (const std::string problem = expertReferencePathProblem(path); !problem.empty()) {
     if (error) *error = problem;
     return false;
   }
   Dataset d;
   d.name = "expert reference";
-  d.image = std::make_shared<Volume>(reference);
+  d.image = reference;  // shared, not copied: a 512^3 reference is half a gigabyte
   return writeDataset(d, path, error);
 }
 
@@ -112,8 +110,8 @@ sim::FinalProductScore finalProductOf(const Recording& rec, const Volume& refere
                              "; use a reference built from recordings of this anatomy");
   const float* f = reference.data<float>();
   if (!f) throw std::runtime_error(referenceName + ": not an expert reference (its voxels are not float32)");
-  sim::FinalProductScore score = sim::scoreCavity(removedMaskAt(rec, rec.meta.geometry),
-                                                  std::vector<float>(f, f + reference.voxelCount()), rec.meta.geometry);
+  sim::FinalProductScore score =
+      sim::scoreCavity(removedMaskAt(rec, rec.meta.geometry), f, reference.voxelCount(), rec.meta.geometry);
   const CriticalDistanceSeries& cd = rec.criticalDistance;
   for (const SegmentInfo& s : rec.meta.segments) {
     if (!s.critical) continue;

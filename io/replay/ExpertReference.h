@@ -43,7 +43,7 @@ std::string expertReferencePathProblem(const std::string& path);
 
 // Writes the reference as a float32 .nrrd (the NRRD writer: LPS, space directions and origin of
 // the grid). False with *error saying which file and what to do.
-bool saveExpertReference(const Volume& reference, const std::string& path, std::string* error);
+bool saveExpertReference(const std::shared_ptr<Volume>& reference, const std::string& path, std::string* error);
 
 // Reads a reference written by saveExpertReference. Throws std::runtime_error "<path>: ..." when
 // the file cannot be read or is not a reference (not float32, or values outside 0..1).

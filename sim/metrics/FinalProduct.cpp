@@ -1,5 +1,6 @@
 #include "FinalProduct.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -23,24 +24,38 @@ RemovalFrequency::RemovalFrequency(const ImageGeometry& geometry)
 
 void RemovalFrequency::add(const std::vector<uint8_t>& removed) {
   checkSize(removed.size(), geometry_, "the removal mask");
-  for (std::size_t v = 0; v < removed.size(); ++v) counts_[v] += removed[v] != 0;
+  if (sessions_ == std::numeric_limits<uint16_t>::max())
+    throw std::invalid_argument("a reference counts at most 65535 sessions");
+  for (std::size_t v = 0; v < removed.size(); ++v) counts_[v] = uint16_t(counts_[v] + (removed[v] != 0));
   ++sessions_;
 }
 
-std::vector<float> RemovalFrequency::fractions() const {
-  std::vector<float> out(counts_.size(), 0.0f);
-  if (sessions_ == 0) return out;
+void RemovalFrequency::fractionsInto(float* out) const {
+  if (sessions_ == 0) {
+    std::fill(out, out + counts_.size(), 0.0f);
+    return;
+  }
   // Divided in double, then rounded once: k/N is the float nearest the true fraction, so
   // "at least half" (k/N >= 0.5) is exact for any number of sessions a study has.
   const double n = double(sessions_);
   for (std::size_t v = 0; v < counts_.size(); ++v) out[v] = float(double(counts_[v]) / n);
+}
+
+std::vector<float> RemovalFrequency::fractions() const {
+  std::vector<float> out(counts_.size());
+  fractionsInto(out.data());
   return out;
 }
 
 FinalProductScore scoreCavity(const std::vector<uint8_t>& removed, const std::vector<float>& fraction,
                               const ImageGeometry& geometry) {
+  return scoreCavity(removed, fraction.data(), fraction.size(), geometry);
+}
+
+FinalProductScore scoreCavity(const std::vector<uint8_t>& removed, const float* fraction, std::size_t fractionCount,
+                              const ImageGeometry& geometry) {
   checkSize(removed.size(), geometry, "the removal mask");
-  checkSize(fraction.size(), geometry, "the reference");
+  checkSize(fractionCount, geometry, "the reference");
   std::size_t both = 0, removedCount = 0, expert = 0;
   for (std::size_t v = 0; v < removed.size(); ++v) {
     const bool r = removed[v] != 0, e = fraction[v] >= kExpertCavityFraction;

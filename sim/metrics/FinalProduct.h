@@ -28,12 +28,16 @@ class RemovalFrequency {
 
   const ImageGeometry& geometry() const { return geometry_; }
   std::size_t sessions() const { return sessions_; }
-  // count / sessions per voxel, float32 (all zero before anything is added).
+  // count / sessions per voxel, float32 (all zero before anything is added), into `out`: one
+  // float per voxel of the grid (a 512^3 anatomy's reference is written in place, not copied).
+  void fractionsInto(float* out) const;
   std::vector<float> fractions() const;
 
  private:
   ImageGeometry geometry_;
-  std::vector<uint32_t> counts_;
+  // 16 bits: a 512^3 anatomy's counts take 268 MB, and no study has 65535 expert sessions
+  // (add() refuses the next one).
+  std::vector<uint16_t> counts_;
   std::size_t sessions_ = 0;
 };
 
@@ -58,6 +62,9 @@ struct FinalProductScore {
 // (one float per voxel), both on `geometry`; closestCriticalMm and notes are left empty. Throws
 // std::invalid_argument when either is not one value per voxel of the grid.
 FinalProductScore scoreCavity(const std::vector<uint8_t>& removed, const std::vector<float>& fraction,
+                              const ImageGeometry& geometry);
+// The same over `fractionCount` floats at `fraction` (a reference volume's voxels, not copied).
+FinalProductScore scoreCavity(const std::vector<uint8_t>& removed, const float* fraction, std::size_t fractionCount,
                               const ImageGeometry& geometry);
 
 }  // namespace fivrs::sim

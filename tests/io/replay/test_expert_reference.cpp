@@ -121,15 +121,15 @@ class TestExpertReference : public QObject {
     builder.add(b, "b");
     const auto ref = builder.reference();
     std::string error;
-    QVERIFY2(saveExpertReference(*ref, path("expert.nrrd"), &error), error.c_str());
+    QVERIFY2(saveExpertReference(ref, path("expert.nrrd"), &error), error.c_str());
     const auto back = loadExpertReference(path("expert.nrrd"));
     QCOMPARE(back->scalarType(), ScalarType::Float32);
     QVERIFY(back->geometry().sameGrid(g, 1e-9));
     QVERIFY(back->bytes() == ref->bytes());
     // Only a plain .nrrd.
-    QVERIFY(!saveExpertReference(*ref, path("expert.seg.nrrd"), &error));
+    QVERIFY(!saveExpertReference(ref, path("expert.seg.nrrd"), &error));
     QVERIFY2(error.find("plain .nrrd") != std::string::npos, error.c_str());
-    QVERIFY(!saveExpertReference(*ref, path("expert.nii.gz"), &error));
+    QVERIFY(!saveExpertReference(ref, path("expert.nii.gz"), &error));
   }
 
   void filesThatAreNotReferencesAreRefused() {

@@ -58,6 +58,15 @@ class TestFinalProduct : public QObject {
     QCOMPARE(f.sessions(), std::size_t(3));
   }
 
+  void countsStopAt65535Sessions() {
+    ImageGeometry one;
+    one.dims = {1, 1, 1};
+    RemovalFrequency f(one);
+    for (int n = 0; n < 65535; ++n) f.add({uint8_t(n % 2)});
+    QCOMPARE(f.fractions()[0], float(32767.0 / 65535.0));
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, f.add({1}));
+  }
+
   void theExpertCavityItselfScoresDiceOne() {
     const ImageGeometry g = grid();
     RemovalFrequency f(g);
