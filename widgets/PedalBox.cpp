@@ -91,18 +91,20 @@ void PedalBox::setMonitor(devices::DeviceMonitor* monitor) {
 }
 
 void PedalBox::listUnused() {
-  for (QLabel* l : unusedLabels_) l->deleteLater();
-  for (QPushButton* b : useButtons_) b->deleteLater();
+  for (QWidget* row : unusedRows_) row->deleteLater();
+  unusedRows_.clear();
   unusedLabels_.clear();
   useButtons_.clear();
   if (!monitor_) return;
   for (const devices::JoystickIdentity& j : monitor_->unusedJoysticks()) {
-    auto* row = new QHBoxLayout;
-    auto* label = new QLabel(tr("not used: joystick %1").arg(j.describe()), this);
+    auto* rowWidget = new QWidget(this);
+    auto* row = new QHBoxLayout(rowWidget);
+    row->setContentsMargins(0, 0, 0, 0);
+    auto* label = new QLabel(tr("not used: joystick %1").arg(j.describe()), rowWidget);
     label->setWordWrap(true);
     label->setToolTip(tr("%1 is not a known foot pedal (a gamepad or a SpaceMouse also appears as a joystick); "
                          "it is never read unless you use it as a pedal.").arg(j.node));
-    auto* use = new QPushButton(tr("Use as pedal"), this);
+    auto* use = new QPushButton(tr("Use as pedal"), rowWidget);
     const QString node = j.node;
     connect(use, &QPushButton::clicked, this, [this, node] {
       QString error;
@@ -110,7 +112,8 @@ void PedalBox::listUnused() {
     });
     row->addWidget(label, 1);
     row->addWidget(use);
-    unusedLayout_->addLayout(row);
+    unusedLayout_->addWidget(rowWidget);
+    unusedRows_.append(rowWidget);
     unusedLabels_.append(label);
     useButtons_.append(use);
   }

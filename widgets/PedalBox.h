@@ -59,6 +59,7 @@ class PedalBox : public QWidget {
   devices::PedalCalibrator* calibrator_;
   QList<QPointer<devices::JoystickPedal>> pedals_;
   QVBoxLayout* unusedLayout_;
+  QList<QWidget*> unusedRows_;  // one per unused joystick: its label and button
   QList<QLabel*> unusedLabels_;
   QList<QPushButton*> useButtons_;
   QComboBox* pedal_;
