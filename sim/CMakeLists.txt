@@ -12,7 +12,7 @@ add_library(fivrs_sim STATIC
   MaterialGrid.cpp SphereShell.cpp BurrContact.cpp ShaftCollision.cpp CriticalProximity.cpp CriticalDistanceField.cpp
   StrokeHistory.cpp DrillSimulation.cpp SimulationThread.cpp Scenario.cpp ScenarioRunner.cpp OccupancyMirror.cpp
   DrillSoundSynth.cpp
-  CtMaterials.cpp CtMaterials.h BoneDensity.cpp BoneDensity.h)
+  CtMaterials.cpp CtMaterials.h BoneDensity.cpp BoneDensity.h ThermalModel.cpp ThermalModel.h)
 fivrs_module_headers(fivrs_sim sim)
 target_link_libraries(fivrs_sim PUBLIC fivrs_core fivrs_sim_streams Threads::Threads
   PRIVATE nlohmann_json::nlohmann_json)

@@ -3,6 +3,8 @@
 // haptic device of the Touch / Omni class and a high-speed otologic drill.
 #include <cstddef>
 
+#include "ThermalParameters.h"
+
 namespace fivrs::sim {
 
 struct DrillParameters {
@@ -43,6 +45,9 @@ struct DrillParameters {
   // The instructor paused drilling: the burr does not spin (nothing is removed), while the
   // anatomy is still felt.
   bool paused = false;
+
+  // Heat at the burr and the critical structures' heat warning (ThermalModel.h).
+  ThermalParameters thermal;
 
   int maxUndoStrokes = 32;
   // Voxel entries the undo history keeps over all its strokes, allocated when the session starts

@@ -27,7 +27,8 @@ DrillSimulation::DrillSimulation(const Dataset& anatomy, const DrillParameters& 
       contact_(grid_),
       shaft_(grid_, params),
       proximity_(grid_),
-      strokes_(grid_.voxelCount(), params.maxUndoStrokes, params.undoEntryCapacity) {
+      strokes_(grid_.voxelCount(), params.maxUndoStrokes, params.undoEntryCapacity),
+      thermal_(grid_, params.thermal, DrillState::kMaxCriticalDistances) {
   const std::size_t n = grid_.segments().size();
   removed_.assign(n, {});
   removedUnits_.assign(n, 0);
@@ -43,6 +44,8 @@ DrillSimulation::DrillSimulation(const Dataset& anatomy, const DrillParameters& 
   state_.criticalDistanceCount = uint8_t(std::min(critical, DrillState::kMaxCriticalDistances));
   std::fill(std::begin(state_.criticalDistanceMm), std::end(state_.criticalDistanceMm),
             std::numeric_limits<float>::infinity());
+  state_.burrTemperatureC = float(params_.thermal.bodyC);
+  std::fill(std::begin(state_.criticalTemperatureC), std::end(state_.criticalTemperatureC), float(params_.thermal.bodyC));
   // Up to a second on a large anatomy: drilling starts meanwhile, with the warnings of
   // CriticalProximity, and the distances arrive when it is done.
   distanceBuild_ = std::async(std::launch::async, [this] {
@@ -95,6 +98,24 @@ void DrillSimulation::setParameters(const DrillParameters& params) {
   shaft_.setParameters(params);
   contact_.setProtectCritical(params.virtualFixture);
   contact_.setDensityHardness(params.hardnessFromCt);
+  thermal_.setParameters(params.thermal);
+}
+
+void DrillSimulation::updateHeat(const DrillInput& input, const Vec3& proxy, bool cutting) {
+  if (input.irrigation != irrigation_) {
+    irrigation_ = input.irrigation;
+    publishEvent(irrigation_ ? SimEventKind::IrrigationOn : SimEventKind::IrrigationOff);
+  }
+  state_.irrigation = irrigation_;
+  // Friction heats only while the spinning burr presses on material.
+  thermal_.advance(1.0 / params_.rateHz, proxy, contact_.burr().radiusMm(), cutting ? state_.cuttingForceN : 0.0,
+                   state_.speed, irrigation_);
+  state_.burrTemperatureC = float(thermal_.burrC());
+  for (std::size_t t = 0; t < thermal_.structureCount(); ++t) state_.criticalTemperatureC[t] = float(thermal_.structureC(t));
+  for (int t : thermal_.warningsEntered())
+    publishEvent(SimEventKind::HeatWarningEnter, thermal_.structureSegment(std::size_t(t)), thermal_.structureC(std::size_t(t)));
+  for (int t : thermal_.warningsLeft())
+    publishEvent(SimEventKind::HeatWarningLeave, thermal_.structureSegment(std::size_t(t)), thermal_.structureC(std::size_t(t)));
 }
 
 void DrillSimulation::publishEvent(SimEventKind kind, int segment, double value) {
@@ -220,6 +241,7 @@ const DrillState& DrillSimulation::step(const DrillInput& input) {
   state_.nearestCriticalMm = nearest >= 0 ? criticalDistance_[nearest] : 1e9;
   updateCriticalDistances(proxy);
   updateWarnings();
+  updateHeat(input, proxy, state_.drillOn && state_.speed > 0 && move.blocked);
 
   publisher_.publish(state_);
   lastGoalGrid_ = goal;

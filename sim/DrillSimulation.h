@@ -16,6 +16,7 @@
 #include "ShaftCollision.h"
 #include "SimulationPublisher.h"
 #include "StrokeHistory.h"
+#include "ThermalModel.h"
 #include "core/Dataset.h"
 
 namespace fivrs::sim {
@@ -61,6 +62,7 @@ class DrillSimulation : private MaterialChangeSink {
   const DrillState& state() const { return state_; }
   const DrillParameters& parameters() const { return params_; }
   const MaterialGrid& material() const { return grid_; }
+  const ThermalModel& thermal() const { return thermal_; }
   // Per segment, in segment-table order (net of undo and reset).
   std::vector<SegmentRemovalTotal> removedBySegment() const;
   double removedVolumeMm3() const;
@@ -85,6 +87,7 @@ class DrillSimulation : private MaterialChangeSink {
   void updateWarnings();
   void updateCriticalDistances(const Vec3& proxy);
   Vec3 distanceFixtureForce(const Vec3& proxy) const;  // grid frame
+  void updateHeat(const DrillInput& input, const Vec3& proxy, bool cutting);
   bool restoreVoxel(std::size_t voxel, uint8_t occupancy);
 
   DrillParameters params_;
@@ -93,6 +96,7 @@ class DrillSimulation : private MaterialChangeSink {
   ShaftCollision shaft_;
   CriticalProximity proximity_;
   StrokeHistory strokes_;
+  ThermalModel thermal_;
   SimulationPublisher publisher_;
 
   DrillState state_;
@@ -100,6 +104,7 @@ class DrillSimulation : private MaterialChangeSink {
   bool started_ = false;
   bool deviceConnected_ = true;
   bool clutch_ = false;
+  bool irrigation_ = false;
   Vec3 lastGoalGrid_{0, 0, 0};
   MoveResult lastMove_;
   uint64_t removalCount_ = 0;

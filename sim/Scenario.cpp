@@ -42,6 +42,10 @@ Waypoint readWaypoint(const json& w, std::size_t i, const Waypoint* previous) {
     if (!w["drill_on"].is_boolean()) throw std::runtime_error(where + ": \"drill_on\" must be true or false");
     p.drillOn = w["drill_on"].get<bool>();
   }
+  if (w.contains("irrigation")) {
+    if (!w["irrigation"].is_boolean()) throw std::runtime_error(where + ": \"irrigation\" must be true or false");
+    p.irrigation = w["irrigation"].get<bool>();
+  }
   if (w.contains("burr_mm")) {
     if (!w["burr_mm"].is_number()) throw std::runtime_error(where + ": \"burr_mm\" must be a number");
     p.burr.diameterMm = w["burr_mm"].get<double>();
@@ -116,6 +120,7 @@ DrillInput Scenario::inputAt(double t, Burr* burr) const {
   in.goal = Pose::fromTipAndAxis(tip, axis);
   in.speed = a.speed + f * (c.speed - a.speed);
   in.drillOn = a.drillOn;
+  in.irrigation = a.irrigation;
   if (burr) *burr = a.burr;
   return in;
 }

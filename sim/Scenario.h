@@ -17,6 +17,7 @@ struct Waypoint {
   bool drillOn = false;
   Burr burr;
   double speed = 0.0;
+  bool irrigation = false;  // from this waypoint on, like drill_on
 };
 
 struct Scenario {

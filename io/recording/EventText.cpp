@@ -10,7 +10,9 @@ std::string eventValueText(const sim::SimEvent& e, const RecordingMetadata& meta
   switch (e.kind) {
     case K::WarningEnter:
     case K::WarningLeave:
-    case K::CriticalViolation: {
+    case K::CriticalViolation:
+    case K::HeatWarningEnter:
+    case K::HeatWarningLeave: {
       const std::string name = meta.segmentName(e.segmentIndex);
       if (!name.empty()) return name;
       return e.segmentIndex < 0 ? std::string() : "segment " + std::to_string(e.segmentIndex);

@@ -12,6 +12,7 @@ struct DrillInput {
   double speed = 0.0;       // pedal value 0..1 (1 when a switch-only device says "on")
   bool drillOn = false;     // pedal pressed, or the keyboard toggle when no pedal is attached
   bool clutch = false;      // the device moves without moving the goal (goal is held)
+  bool irrigation = false;  // saline flows at the burr (cools it: ThermalModel.h)
   // False when the device that commands the drill (pedal, haptic device) has gone away: the
   // simulation stops the drill in that tick and reports DeviceDisconnected once.
   bool commandDeviceConnected = true;

@@ -22,6 +22,10 @@ const char* simEventKindName(SimEventKind kind) {
     case SimEventKind::EyeTrackerLost: return "eye_tracker_lost";
     case SimEventKind::EyeCalibrationSent: return "eye_calibration_sent";
     case SimEventKind::EyeCalibrationFailed: return "eye_calibration_failed";
+    case SimEventKind::IrrigationOn: return "irrigation_on";
+    case SimEventKind::IrrigationOff: return "irrigation_off";
+    case SimEventKind::HeatWarningEnter: return "heat_warning_enter";
+    case SimEventKind::HeatWarningLeave: return "heat_warning_leave";
   }
   return "unknown";
 }

@@ -59,6 +59,11 @@ struct DrillState {
   static constexpr std::size_t kMaxCriticalDistances = 16;
   float criticalDistanceMm[kMaxCriticalDistances] = {};
   uint8_t criticalDistanceCount = 0;  // entries of criticalDistanceMm in use
+  // Heat (ThermalModel.h): °C at the burr and at each critical segment's hottest cell, in the
+  // order of criticalDistanceMm (the first criticalDistanceCount); irrigation as the input says.
+  float burrTemperatureC = 37.f;
+  float criticalTemperatureC[kMaxCriticalDistances] = {};
+  bool irrigation = false;
 };
 
 enum class SimEventKind : uint8_t {
@@ -83,6 +88,10 @@ enum class SimEventKind : uint8_t {
   EyeCalibrationSent,    // the targets went to the tracker's own calibration; value = reference points
   EyeCalibrationFailed,  // value = why: 1 refused, 2 no answer / lost, 3 too few confident pupil
                          // samples, 4 the tracker's fit failed, 5 not connected
+  IrrigationOn,
+  IrrigationOff,
+  HeatWarningEnter,      // segmentIndex stayed above the heat threshold (ThermalModel.h); value = °C
+  HeatWarningLeave,      // segmentIndex cooled below it again; value = °C
 };
 
 // The recording's events/kind spelling: "drill_on", "warning_enter"...
