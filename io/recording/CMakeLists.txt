@@ -10,7 +10,7 @@ add_library(fivrs_io_recording STATIC
   Hdf5Util.cpp Hdf5Util.h
   Hdf5Column.cpp Hdf5Column.h
   GroupWriters.cpp GroupWriters.h
-  CriticalDistanceWriter.cpp CriticalDistanceWriter.h
+  CriticalDistanceWriter.cpp CriticalDistanceWriter.h TemperatureWriter.cpp TemperatureWriter.h
   GazeWriter.cpp GazeWriter.h
   VisionWriter.cpp VisionWriter.h CameraCompression.h ChunkCompressor.cpp ChunkCompressor.h ChunkCodecs.cpp ChunkCodecs.h Lz4Filter.cpp Lz4Filter.h
   CameraQueue.h

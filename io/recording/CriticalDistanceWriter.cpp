@@ -15,9 +15,7 @@ std::vector<std::string> CriticalDistanceWriter::structureNames(const RecordingM
   return names;
 }
 
-namespace {
-// A 1-D attribute of fixed-length UTF-8 strings (h5py reads it as an array of bytes/str).
-void writeNames(H5::H5File& file, const char* groupPath, const std::vector<std::string>& names) {
+void writeStructureNames(H5::H5File& file, const char* groupPath, const std::vector<std::string>& names) {
   H5::Group group = file.openGroup(groupPath);
   std::size_t bytes = 1;
   for (const std::string& n : names) bytes = std::max(bytes, n.size() + 1);
@@ -29,14 +27,13 @@ void writeNames(H5::H5File& file, const char* groupPath, const std::vector<std::
   H5::Attribute attribute = group.createAttribute(kCriticalDistanceSegmentsAttribute, type, space);
   if (!names.empty()) attribute.write(type, data.data());
 }
-}  // namespace
 
 CriticalDistanceWriter::CriticalDistanceWriter(H5::H5File& file, const RecordingMetadata& meta,
                                                const StorageLayout& layout, const Hdf5Column* sharedTime)
     : GroupWriter(file, kCriticalDistanceGroup), width_(structureNames(meta).size()) {
   link(column::kTimeStamp, *sharedTime);
   if (width_ > 0) distance_ = column(column::kDistanceMm, H5::PredType::NATIVE_FLOAT, width_, layout.continuous);
-  writeNames(file, kCriticalDistanceGroup, structureNames(meta));
+  writeStructureNames(file, kCriticalDistanceGroup, structureNames(meta));
   row_.resize(width_);
 }
 

@@ -12,6 +12,10 @@
 
 namespace fivrs::recording {
 
+// The group's `segments` attribute: a 1-D array of fixed-length UTF-8 strings (h5py reads it as
+// an array of bytes/str), a null dataspace when there are none.
+void writeStructureNames(H5::H5File& file, const char* groupPath, const std::vector<std::string>& names);
+
 class CriticalDistanceWriter : public GroupWriter {
  public:
   CriticalDistanceWriter(H5::H5File& file, const RecordingMetadata& meta, const StorageLayout& layout,

@@ -51,6 +51,17 @@ struct CriticalDistanceSeries {
   float at(std::size_t row, std::size_t structure) const { return distanceMm[row * segments.size() + structure]; }
 };
 
+// /physics_data/continuous_data/temperature: the heat estimate at the pose rate. Empty in
+// recordings made before it.
+struct TemperatureSeries {
+  std::vector<std::string> segments;  // structure names, in column order (as critical_distance)
+  std::vector<double> time;
+  std::vector<float> burrC;
+  std::vector<float> structureC;      // time.size() x segments.size(), row by row
+  std::vector<uint8_t> irrigation;    // 1 while irrigating
+  float at(std::size_t row, std::size_t structure) const { return structureC[row * segments.size() + structure]; }
+};
+
 struct Recording {
   RecordingMetadata meta;  // the first file's; meta.segments resolves segment indices
   // layer and segmentIndex are filled from voxel_layer and the segment table.
@@ -64,6 +75,7 @@ struct Recording {
   // are not a change.
   std::vector<BurrSample> burrChanges;
   CriticalDistanceSeries criticalDistance;
+  TemperatureSeries temperature;
   // /gaze_data (empty without an eye tracker), sorted by time; pupil holds every eye.
   std::vector<sim::GazeSample> gaze;
   std::vector<sim::PupilSample> pupil;

@@ -64,6 +64,7 @@ void RecordingFile::create(const RecordingMetadata& meta, int fileIndex, const F
     burrPoses_ = std::make_unique<PoseWriter>(*file_, kBurrPose, s, drillPoses_->time());
     wrenches_ = std::make_unique<WrenchWriter>(*file_, s, drillPoses_->time());
     criticalDistances_ = std::make_unique<CriticalDistanceWriter>(*file_, meta, s, drillPoses_->time());
+    temperatures_ = std::make_unique<TemperatureWriter>(*file_, meta, s, drillPoses_->time());
     cameraPoses_ = std::make_unique<PoseWriter>(*file_, kCameraPose, s);
     if (options.gaze) gaze_ = std::make_unique<GazeGroups>(*file_, s);
     if (options.cameraWidth > 0 && options.cameraHeight > 0)
@@ -92,7 +93,7 @@ RecordingFile::~RecordingFile() {
 }
 
 std::vector<GroupWriter*> RecordingFile::writers() const {
-  std::vector<GroupWriter*> all{drillPoses_.get(), burrPoses_.get(), cameraPoses_.get(), wrenches_.get(), criticalDistances_.get(),
+  std::vector<GroupWriter*> all{drillPoses_.get(), burrPoses_.get(), cameraPoses_.get(), wrenches_.get(), criticalDistances_.get(), temperatures_.get(),
                                 removals_.get(),   restorations_.get(), burrs_.get(),    events_.get()};
   if (gaze_)
     for (GroupWriter* w : gaze_->writers()) all.push_back(w);
@@ -104,6 +105,7 @@ void RecordingFile::add(const sim::DrillState& s) {
   burrPoses_->add(s.time, s.burr);
   wrenches_->add(s.time, s.force, s.torque);
   criticalDistances_->add(s);
+  temperatures_->add(s);
 }
 
 bool RecordingFile::add(const CameraFrame& frame) {

@@ -19,6 +19,7 @@
 #include <string>
 
 #include "CriticalDistanceWriter.h"
+#include "TemperatureWriter.h"
 #include "GazeWriter.h"
 #include "GroupWriters.h"
 #include "MetadataV3.h"
@@ -114,6 +115,7 @@ class RecordingFile {
   std::unique_ptr<EventWriter> events_;
   std::unique_ptr<PoseWriter> drillPoses_, burrPoses_, cameraPoses_;
   std::unique_ptr<CriticalDistanceWriter> criticalDistances_;
+  std::unique_ptr<TemperatureWriter> temperatures_;
   std::unique_ptr<GazeGroups> gaze_;  // null without an eye tracker
   std::unique_ptr<VisionWriter> vision_;  // null without cameras
 };

@@ -195,15 +195,16 @@ void readPoses(const H5::H5File& f, const std::string& path, const char* object,
   noteUneven(g, path, out);
 }
 
-// The names in critical_distance's `segments` attribute (a 1-D string array, or empty).
-std::vector<std::string> structureNames(const H5::H5File& f, const std::string& path) {
-  H5::Group group = f.openGroup(kCriticalDistanceGroup);
+// The names in a group's `segments` attribute (critical_distance, temperature: a 1-D string
+// array, or empty).
+std::vector<std::string> structureNames(const H5::H5File& f, const std::string& path, const char* groupPath) {
+  H5::Group group = f.openGroup(groupPath);
   if (!group.attrExists(kCriticalDistanceSegmentsAttribute)) return {};
   H5::Attribute a = group.openAttribute(kCriticalDistanceSegmentsAttribute);
   H5::DataSpace space = a.getSpace();
   if (space.getSimpleExtentType() == H5S_NULL) return {};
   if (a.getTypeClass() != H5T_STRING || space.getSimpleExtentNdims() != 1)
-    throw std::runtime_error(path + ": " + kCriticalDistanceGroup + " has a `segments` attribute that is not a list of names");
+    throw std::runtime_error(path + ": " + groupPath + " has a `segments` attribute that is not a list of names");
   hsize_t n = 0;
   space.getSimpleExtentDims(&n);
   return readStrings(a.getStrType(), std::size_t(n), space,
@@ -214,7 +215,7 @@ std::vector<std::string> structureNames(const H5::H5File& f, const std::string& 
 // the structures: a file that names others is reported, its rows skipped.
 void readCriticalDistance(const H5::H5File& f, const std::string& path, Recording& out) {
   if (!pathExists(f, kCriticalDistanceGroup)) return;
-  const std::vector<std::string> names = structureNames(f, path);
+  const std::vector<std::string> names = structureNames(f, path, kCriticalDistanceGroup);
   CriticalDistanceSeries& series = out.criticalDistance;
   if (series.time.empty() && series.segments.empty()) series.segments = names;
   if (names != series.segments) {
@@ -227,6 +228,31 @@ void readCriticalDistance(const H5::H5File& f, const std::string& path, Recordin
   const auto time = g.numbers<double>(column::kTimeStamp, 0, H5::PredType::NATIVE_DOUBLE);
   series.time.insert(series.time.end(), time.begin(), time.begin() + long(g.rows()));
   series.distanceMm.insert(series.distanceMm.end(), d.begin(), d.begin() + long(g.rows() * names.size()));
+  noteUneven(g, path, out);
+}
+
+// temperature, when the recording has it (older ones do not); as critical_distance.
+void readTemperature(const H5::H5File& f, const std::string& path, Recording& out) {
+  if (!pathExists(f, kTemperatureGroup)) return;
+  const std::vector<std::string> names = structureNames(f, path, kTemperatureGroup);
+  TemperatureSeries& series = out.temperature;
+  if (series.time.empty() && series.segments.empty()) series.segments = names;
+  if (names != series.segments) {
+    out.warnings.push_back(path + ": its temperature names other structures than the session's first file; skipped");
+    return;
+  }
+  GroupReader g(f, path, kTemperatureGroup);
+  const auto time = g.numbers<double>(column::kTimeStamp, 0, H5::PredType::NATIVE_DOUBLE);
+  const auto burr = g.numbers<float>(column::kBurrC, 0, H5::PredType::NATIVE_FLOAT);
+  const auto irrigation = g.numbers<uint8_t>(column::kIrrigation, 0, H5::PredType::NATIVE_UINT8);
+  const long rows = long(g.rows());
+  series.time.insert(series.time.end(), time.begin(), time.begin() + rows);
+  series.burrC.insert(series.burrC.end(), burr.begin(), burr.begin() + rows);
+  series.irrigation.insert(series.irrigation.end(), irrigation.begin(), irrigation.begin() + rows);
+  if (!names.empty()) {
+    const auto c = g.numbers<float>(column::kStructureC, names.size(), H5::PredType::NATIVE_FLOAT);
+    series.structureC.insert(series.structureC.end(), c.begin(), c.begin() + rows * long(names.size()));
+  }
   noteUneven(g, path, out);
 }
 
@@ -305,6 +331,7 @@ void readFileRows(const H5::H5File& f, const std::string& path, const RecordingM
     readPoses(f, path, kBurrPose, out.burrPoses, out);
     readPoses(f, path, kCameraPose, out.cameraPoses, out);
     readCriticalDistance(f, path, out);
+    readTemperature(f, path, out);
     readGaze(f, path, out);
   } catch (const H5::Exception& e) {
     throw std::runtime_error(path + ": cannot read (" + hdf5ErrorText(e) + ")");

@@ -27,6 +27,8 @@ inline constexpr const char* kCameraPose = "camera_pose";  // the session's view
 // Burr surface to each critical segment at the pose rate (CriticalDistanceWriter.h).
 inline constexpr const char* kCriticalDistanceGroup = "/physics_data/continuous_data/critical_distance";
 inline constexpr const char* kCriticalDistanceSegmentsAttribute = "segments";
+// Heat at the pose rate (TemperatureWriter.h); the same `segments` attribute.
+inline constexpr const char* kTemperatureGroup = "/physics_data/continuous_data/temperature";
 // Eye tracking (only in files of sessions with an eye tracker, GazeWriter.h).
 inline constexpr const char* kGazeDataGroup = "/gaze_data";
 inline constexpr const char* kGazeGroup = "/gaze_data/gaze";
@@ -65,6 +67,9 @@ inline constexpr const char* kValue = "value";
 inline constexpr const char* kValueNumber = "value_number";
 inline constexpr const char* kPose = "pose";  // (N,7) x, y, z, qx, qy, qz, qw
 inline constexpr const char* kDistanceMm = "distance_mm";  // critical_distance: (N,S) float32
+inline constexpr const char* kBurrC = "burr_c";            // temperature: (N,) float32, °C at the burr
+inline constexpr const char* kStructureC = "structure_c";  // temperature: (N,S) float32, °C per structure
+inline constexpr const char* kIrrigation = "irrigation";   // temperature: (N,) uint8, 1 while irrigating
 inline constexpr const char* kNormPos = "norm_pos";
 inline constexpr const char* kConfidence = "confidence";
 inline constexpr const char* kGazePoint3d = "gaze_point_3d";

@@ -1,6 +1,8 @@
 // /physics_data/continuous_data/critical_distance (CriticalDistanceWriter.h): one row per drill
 // state across batch files, the structures named in `segments`, +inf where the simulation did not
 // know the distance yet, and nothing but the group for an anatomy without critical segments.
+// The temperature group beside it (TemperatureWriter.h): burr and structure temperatures and the
+// irrigation flag, row for row.
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -59,6 +61,36 @@ class TestCriticalDistanceRecording : public QObject {
     }
   }
 
+  void temperaturesAndIrrigationAreRecordedRowForRow() {
+    QTemporaryDir dir;
+    auto session = sessionWithDistances(3.0, 0);
+    for (std::size_t n = 0; n < session.states.size(); ++n) {
+      sim::DrillState& st = session.states[n];
+      st.burrTemperatureC = float(37.0 + st.time);
+      st.criticalTemperatureC[0] = float(40.0 + 2 * st.time);
+      st.irrigation = (n / 500) % 2 == 1;
+    }
+    recording::RecorderOptions options;
+    options.folder = dir.path().toStdString();
+    options.batchSeconds = 2.0;
+    const auto r = rectest::recordSession(session, options);
+    QVERIFY2(r.started && r.pushed, r.error.c_str());
+    const recording::Recording rec = recording::readRecording(dir.path().toStdString());
+    QVERIFY(rec.warnings.empty());
+    const recording::TemperatureSeries& t = rec.temperature;
+    QCOMPARE(t.segments, std::vector<std::string>{"Facial nerve"});
+    QCOMPARE(t.time.size(), session.states.size());
+    QCOMPARE(t.burrC.size(), t.time.size());
+    QCOMPARE(t.irrigation.size(), t.time.size());
+    QCOMPARE(t.structureC.size(), t.time.size());
+    for (std::size_t n = 0; n < t.time.size(); ++n) {
+      QCOMPARE(t.time[n], rec.drillPoses[n].time);
+      QCOMPARE(t.burrC[n], float(37.0 + t.time[n]));
+      QCOMPARE(t.at(n, 0), float(40.0 + 2 * t.time[n]));
+      QCOMPARE(int(t.irrigation[n]), int((n / 500) % 2));
+    }
+  }
+
   void anAnatomyWithoutCriticalSegmentsHasNoDistances() {
     QTemporaryDir dir;
     const auto session = sessionWithDistances(1.0, 0);
@@ -71,6 +103,8 @@ class TestCriticalDistanceRecording : public QObject {
     const recording::Recording rec = recording::readRecording(dir.path().toStdString());
     QVERIFY(rec.criticalDistance.segments.empty());
     QVERIFY(rec.criticalDistance.time.empty());
+    QVERIFY(rec.temperature.segments.empty());
+    QCOMPARE(rec.temperature.burrC.size(), rec.drillPoses.size());  // the burr's is still there
     QVERIFY(rec.warnings.empty());
     QVERIFY(!rec.drillPoses.empty());
   }
