@@ -16,6 +16,7 @@
 #include <QMessageBox>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QSignalBlocker>
 #include <QSlider>
 #include <QVBoxLayout>
 #include <cmath>
@@ -73,6 +74,9 @@ DrillDock::DrillDock(DrillSession* session, DrillSoundPlayer* sound, QWidget* pa
   distanceFixture_->setToolTip(tr("A force pushes the drill away from a critical structure once the burr is this close "
                                   "(measured by distance, before the burr touches it)"));
   form->addRow(tr("Fixture by distance"), distanceFixture_);
+  irrigation_ = new QCheckBox(tr("Irrigation (I)"), this);
+  irrigation_->setToolTip(tr("Saline at the burr: it cools the bone (the I key toggles it too)"));
+  form->addRow(irrigation_);
   ctDensity_ = new QCheckBox(tr("Bone hardness from the CT's density"), this);
   ctDensity_->setChecked(session_->parameters().hardnessFromCt);
   ctDensity_->setToolTip(tr("Where a CT lies under the segmentation, cortical bone is harder than trabecular bone and "
@@ -117,6 +121,10 @@ DrillDock::DrillDock(DrillSession* session, DrillSoundPlayer* sound, QWidget* pa
   live->addRow(tr("Removed"), removed_);
   nearest_ = new QLabel(tr("–"), this);
   live->addRow(tr("Nearest critical"), nearest_);
+  temperature_ = new QLabel(tr("–"), this);
+  temperature_->setToolTip(tr("Estimated from the cutting force, the drill speed and irrigation; a critical structure "
+                              "held at 45 °C or more for a second raises a warning"));
+  live->addRow(tr("Temperature"), temperature_);
   loop_ = new QLabel(tr("not running"), this);
   live->addRow(tr("Haptic loop"), loop_);
   layout->addLayout(live);
@@ -165,6 +173,11 @@ DrillDock::DrillDock(DrillSession* session, DrillSoundPlayer* sound, QWidget* pa
   connect(margin_, &QDoubleSpinBox::valueChanged, this, &DrillDock::applyParameters);
   connect(fixture_, &QCheckBox::toggled, this, &DrillDock::applyParameters);
   connect(ctDensity_, &QCheckBox::toggled, this, &DrillDock::applyParameters);
+  connect(irrigation_, &QCheckBox::toggled, session_, &DrillSession::setIrrigation);
+  connect(session_, &DrillSession::irrigationChanged, this, [this](bool on) {
+    const QSignalBlocker quiet(irrigation_);
+    irrigation_->setChecked(on);
+  });
   connect(distanceFixture_, &QDoubleSpinBox::valueChanged, this, &DrillDock::applyParameters);
   connect(mute_, &QCheckBox::toggled, this, [this](bool m) { if (sound_) sound_->setMuted(m); });
   connect(undo_, &QPushButton::clicked, session_, &DrillSession::undoStroke);
@@ -237,6 +250,14 @@ void DrillDock::onStateUpdated() {
     nearest_->setStyleSheet({});
     nearest_->setText(session_->knowsCriticalStructures() ? tr("measuring…") : tr("none known"));
   }
+  // Heat: the burr, and the hottest critical structure when one is warmer than the body.
+  QString heat = tr("burr %1 °C").arg(s.burrTemperatureC, 0, 'f', 1);
+  int hottest = -1;
+  for (int t = 0; t < s.criticalDistanceCount; ++t)
+    if (hottest < 0 || s.criticalTemperatureC[t] > s.criticalTemperatureC[hottest]) hottest = t;
+  if (hottest >= 0 && s.criticalTemperatureC[hottest] >= session_->parameters().thermal.bodyC + 0.5)
+    heat += tr(", %1 %2 °C").arg(session_->criticalStructureName(hottest)).arg(s.criticalTemperatureC[hottest], 0, 'f', 1);
+  temperature_->setText(heat);
   loop_->setText(tr("%1 Hz, worst tick %2 µs").arg(session_->tickRateHz(), 0, 'f', 0).arg(session_->worstTickMicros(), 0, 'f', 0));
 }
 

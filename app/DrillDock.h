@@ -59,6 +59,8 @@ class DrillDock : public QWidget {
   QDoubleSpinBox* margin_;
   QCheckBox* fixture_;
   QCheckBox* ctDensity_;  // DrillParameters::hardnessFromCt
+  QCheckBox* irrigation_;  // DrillInput::irrigation, through the session's input mixer
+  QLabel* temperature_;
   QDoubleSpinBox* distanceFixture_;  // DrillParameters::distanceFixtureMm (0: off)
   QCheckBox* mute_;
   QCheckBox* record_;

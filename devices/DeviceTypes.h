@@ -19,7 +19,7 @@ enum class ConnectionState { Connected, Disconnected, Error };
 enum class MotionTarget { Drill, Camera };
 
 // One-shot requests from buttons and keys.
-enum class DeviceAction { DrillToggle, BurrNext, BurrPrevious, BurrTypeToggle };
+enum class DeviceAction { DrillToggle, BurrNext, BurrPrevious, BurrTypeToggle, IrrigationToggle };
 
 // What a device can contribute (fixed for the device's lifetime, so the mixer knows a pedal is a
 // pedal even while it is unplugged).

@@ -27,6 +27,7 @@ const char* deviceActionName(DeviceAction action) {
     case DeviceAction::BurrNext: return "next burr";
     case DeviceAction::BurrPrevious: return "previous burr";
     case DeviceAction::BurrTypeToggle: return "burr type";
+    case DeviceAction::IrrigationToggle: return "irrigation";
   }
   return "?";
 }

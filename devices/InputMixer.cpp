@@ -170,7 +170,15 @@ void InputMixer::onAction(DeviceAction action) {
       burr_.type = burr_.type == sim::BurrType::Cutting ? sim::BurrType::Diamond : sim::BurrType::Cutting;
       emit burrChangeRequested(burr_);
       break;
+    case DeviceAction::IrrigationToggle: setIrrigation(!irrigation_); break;
   }
+}
+
+void InputMixer::setIrrigation(bool on) {
+  if (on == irrigation_) return;
+  irrigation_ = on;
+  publish();
+  emit irrigationChanged(on);
 }
 
 void InputMixer::setBurrSizes(std::vector<double> sizesMm) {
@@ -290,6 +298,7 @@ void InputMixer::publish() {
     in.speed = toggle_ ? defaultSpeed_ : 0.0;
   }
   in.commandDeviceConnected = lost_.isEmpty();
+  in.irrigation = irrigation_;
   if (output_) output_->write(in);
   const bool drillChanged = in.drillOn != current_.drillOn;
   current_ = in;

@@ -76,6 +76,9 @@ class InputMixer : public QObject {
 
   // The drill toggle as a GUI button would use it (same rules as the Space key).
   void toggleDrill();
+  // Saline at the burr (the I key, or the Drill dock): cools it (sim/ThermalModel.h).
+  void setIrrigation(bool on);
+  bool irrigation() const { return irrigation_; }
 
   const sim::DrillInput& current() const { return current_; }
   bool pedalAttached() const;
@@ -84,6 +87,7 @@ class InputMixer : public QObject {
 
  signals:
   void drillOnChanged(bool on);
+  void irrigationChanged(bool on);
   void statusMessageChanged(const QString& message);
   // A pedal or haptic device went away while it commanded the drill: say so in the GUI.
   void commandDeviceLost(const QString& message);
@@ -139,6 +143,7 @@ class InputMixer : public QObject {
   double defaultSpeed_ = 1.0;
   double threshold_ = 0.05;
   bool toggle_ = false;       // the keyboard drill toggle (no pedal)
+  bool irrigation_ = false;
   bool pedalArmed_ = false;   // the pedal was seen released since it attached / since a loss
   bool hadPedal_ = false;
   bool hadHaptic_ = false;

@@ -23,7 +23,7 @@ bool isHeldKey(int key) {
 bool isActionKey(int key) {
   switch (key) {
     case Qt::Key_Space: case Qt::Key_BracketLeft: case Qt::Key_BracketRight: case Qt::Key_Minus:
-    case Qt::Key_Plus: case Qt::Key_Equal: case Qt::Key_B:
+    case Qt::Key_Plus: case Qt::Key_Equal: case Qt::Key_B: case Qt::Key_I:
       return true;
     default:
       return false;
@@ -133,6 +133,7 @@ bool KeyboardMouseDevice::handleKey(int key, bool pressed, bool autoRepeat) {
       requestAction(DeviceAction::BurrNext);
       break;
     case Qt::Key_B: requestAction(DeviceAction::BurrTypeToggle); break;
+    case Qt::Key_I: requestAction(DeviceAction::IrrigationToggle); break;
     default: break;
   }
   return true;

@@ -23,6 +23,7 @@ DrillSession::DrillSession(Document* document, QObject* parent)
   connect(&drainTimer_, &QTimer::timeout, this, &DrillSession::drain);
   connect(mixer_, &devices::InputMixer::burrChangeRequested, this, &DrillSession::setBurr);
   connect(mixer_, &devices::InputMixer::commandDeviceLost, this, &DrillSession::eventLogged);
+  connect(mixer_, &devices::InputMixer::irrigationChanged, this, &DrillSession::irrigationChanged);
   // Another data set shown: this session's anatomy is no longer what the views draw.
   connect(document_, &Document::activeDatasetChanged, this, [this] {
     if (active() && document_->activeDataset() != dataset_) stop();
@@ -56,6 +57,7 @@ bool DrillSession::start(QString* error) {
   channel_ = engine_->addChannel();
   startRecorder();
   warningDistance_.assign(engine_->simulation().material().segments().size(), std::numeric_limits<double>::infinity());
+  heatWarned_.assign(warningDistance_.size(), 0);
   warningText_.clear();
 
   placeGoalAboveAnatomy();
@@ -292,18 +294,23 @@ void DrillSession::handleEvent(const sim::SimEvent& e) {
       warningDistance_[std::size_t(e.segmentIndex)] =
           e.kind == K::WarningEnter ? e.value : std::numeric_limits<double>::infinity();
       if (e.kind == K::WarningEnter && sound_) sound_->playWarningCue();
-      QStringList near;
-      for (std::size_t s = 0; s < warningDistance_.size(); ++s)
-        if (std::isfinite(warningDistance_[s])) near << segmentName(int(s));
-      const QString text = near.isEmpty() ? QString() : tr("Near %1").arg(near.join(", "));
-      if (text != warningText_) {
-        warningText_ = text;
-        emit warningChanged(text);
-      }
+      updateWarningText();
       if (e.kind == K::WarningEnter)
         emit eventLogged(at + tr("within %1 mm of %2").arg(e.value, 0, 'f', 1).arg(segmentName(e.segmentIndex)));
       break;
     }
+    case K::HeatWarningEnter:
+    case K::HeatWarningLeave:
+      if (e.segmentIndex < 0 || e.segmentIndex >= int(heatWarned_.size())) break;
+      heatWarned_[std::size_t(e.segmentIndex)] = e.kind == K::HeatWarningEnter;
+      if (e.kind == K::HeatWarningEnter && sound_) sound_->playWarningCue();
+      updateWarningText();
+      emit eventLogged(at + (e.kind == K::HeatWarningEnter
+                                 ? tr("%1 is hot (%2 °C): irrigate").arg(segmentName(e.segmentIndex)).arg(e.value, 0, 'f', 1)
+                                 : tr("%1 cooled down").arg(segmentName(e.segmentIndex))));
+      break;
+    case K::IrrigationOn: emit eventLogged(at + tr("irrigation on")); break;
+    case K::IrrigationOff: emit eventLogged(at + tr("irrigation off")); break;
     case K::CriticalViolation:
       if (sound_) sound_->playWarningCue();
       emit eventLogged(at + tr("%1 was drilled").arg(segmentName(e.segmentIndex)));
@@ -317,6 +324,29 @@ void DrillSession::handleEvent(const sim::SimEvent& e) {
     default: break;
   }
 }
+
+void DrillSession::updateWarningText() {
+  QStringList near, hot;
+  for (std::size_t s = 0; s < warningDistance_.size(); ++s) {
+    if (std::isfinite(warningDistance_[s])) near << segmentName(int(s));
+    if (s < heatWarned_.size() && heatWarned_[s]) hot << segmentName(int(s));
+  }
+  QStringList parts;
+  if (!near.isEmpty()) parts << tr("Near %1").arg(near.join(", "));
+  if (!hot.isEmpty()) parts << tr("Hot: %1 (irrigate)").arg(hot.join(", "));
+  const QString text = parts.join(QStringLiteral("; "));
+  if (text == warningText_) return;
+  warningText_ = text;
+  emit warningChanged(text);
+}
+
+QString DrillSession::criticalStructureName(int t) const {
+  if (!engine_ || t < 0 || std::size_t(t) >= engine_->simulation().thermal().structureCount()) return tr("critical structure");
+  return segmentName(engine_->simulation().thermal().structureSegment(std::size_t(t)));
+}
+
+void DrillSession::setIrrigation(bool on) { mixer_->setIrrigation(on); }
+bool DrillSession::irrigation() const { return mixer_->irrigation(); }
 
 std::shared_ptr<Dataset> DrillSession::drilledDataset() const {
   if (!engine_ || !dataset_ || !dataset_->occupancy) return nullptr;

@@ -103,6 +103,9 @@ class DrillSession : public QObject {
   // Records a session event (eye-tracker calibration...) on the simulation clock.
   void noteEvent(sim::SimEventKind kind, double value = 0.0);
   void resetAnatomy();
+  // Saline at the burr (the I key does the same through the devices): cools it.
+  void setIrrigation(bool on);
+  bool irrigation() const;
 
   // The anatomy as drilled so far: the segmentation with every removed voxel cleared (from the
   // displayed occupancy, so it is safe while the loop runs).
@@ -119,6 +122,8 @@ class DrillSession : public QObject {
   // A line for the dock and the HUD saying so, "" when critical structures are known.
   QString noCriticalNotice() const;
   QString segmentName(int index) const;
+  // The name of critical structure t of DrillState's per-structure arrays (distances, temperatures).
+  QString criticalStructureName(int t) const;
 
   // Drains now (the timer does it every frame); tests call it.
   void drain();
@@ -127,12 +132,14 @@ class DrillSession : public QObject {
   void activeChanged(bool active);
   void stateUpdated();
   void warningChanged(const QString& text);
+  void irrigationChanged(bool on);
   void eventLogged(const QString& text);
   // The recording failed (disk full, folder not writable): drilling goes on without it.
   void recordingError(const QString& message);
 
  private:
   void handleEvent(const sim::SimEvent& e);
+  void updateWarningText();  // near and hot critical structures
   void placeGoalAboveAnatomy();
 
   Document* document_;
@@ -159,6 +166,7 @@ class DrillSession : public QObject {
   QTimer drainTimer_;
   std::vector<sim::OccupancyChange> changes_;
   std::vector<double> warningDistance_;  // per segment, +inf when not warned
+  std::vector<uint8_t> heatWarned_;      // per segment, 1 while in its heat warning
   QString warningText_;
   uint64_t lastTicks_ = 0;
   qint64 lastDrainMs_ = 0;

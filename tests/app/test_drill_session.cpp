@@ -1,7 +1,9 @@
 // A live drilling session in the workstation (Xvfb): the haptic thread carves the displayed
 // anatomy, the 3D view shows the drill and the warning, the Drill dock shows force and volume,
 // and stopping leaves a drilled anatomy that can be saved.
+#include <QCheckBox>
 #include <QDir>
+#include <QElapsedTimer>
 #include <QDockWidget>
 #include <QLabel>
 #include <QPushButton>
@@ -105,6 +107,67 @@ class TestDrillSession : public QObject {
     QVERIFY(!rec.drillPoses.empty());
     // ...and its metrics are in the Metrics dock.
     QCOMPARE(window.findChild<MetricsDock*>()->sessionCount(), 1);
+  }
+
+  void drillingHeatsTheBoneIrrigationCoolsItAndBothAreRecorded() {
+    MainWindow window;
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    auto block = test::makeBlock(12.0, 0.4);
+    window.document()->addDataset(block);
+    DrillSession* session = window.drillSession();
+    QTemporaryDir recordings;
+    session->setRecording(recordings.path(), "trainee-heat");
+    QString error;
+    QVERIFY2(session->start(&error), qPrintable(error));
+    devices::InputMixer* mixer = session->mixer();
+    auto* dock = window.findChild<DrillDock*>();
+    QCheckBox* irrigation = nullptr;
+    for (QCheckBox* box : dock->findChildren<QCheckBox*>())
+      if (box->text().startsWith("Irrigation")) irrigation = box;
+    QVERIFY(irrigation && !irrigation->isChecked());
+
+    // Pressed 1.5 mm into the top face with the drill on (the goal follows the burr down), dry.
+    mixer->setGoal(sim::Pose::fromTipAndAxis({6, 6, 14}, {0, 0, 1}));
+    mixer->toggleDrill();
+    auto pressFor = [&](int ms) {
+      QElapsedTimer t;
+      t.start();
+      while (t.elapsed() < ms) {
+        session->drain();
+        const double z = std::min(14.0, session->state().burr.position[2] - 1.5);
+        mixer->setGoal(sim::Pose::fromTipAndAxis({6, 6, std::max(3.0, z)}, {0, 0, 1}));
+        QTest::qWait(20);
+      }
+    };
+    pressFor(3000);
+    session->drain();
+    const float dry = session->state().burrTemperatureC;
+    QVERIFY2(dry > 39.0f, qPrintable(QString("burr at %1 °C after 3 s dry").arg(dry)));
+    QVERIFY(dock->findChildren<QLabel*>().size() > 0);
+
+    // Irrigation on (what the I key asks for): the dock follows, the burr cools.
+    mixer->setIrrigation(true);
+    QVERIFY(irrigation->isChecked());
+    pressFor(2500);
+    QTRY_VERIFY_WITH_TIMEOUT(session->state().irrigation, 2000);
+    const float wet = session->state().burrTemperatureC;
+    QVERIFY2(wet < dry, qPrintable(QString("burr at %1 °C dry, %2 °C irrigated").arg(dry).arg(wet)));
+    irrigation->setChecked(false);  // and the dock's box turns it off again
+    QVERIFY(!session->irrigation());
+    QTest::qWait(100);
+    session->stop();
+
+    const recording::Recording rec = recording::readRecording(recordings.path().toStdString());
+    QCOMPARE(rec.temperature.time.size(), rec.drillPoses.size());
+    float hottest = 0;
+    for (float c : rec.temperature.burrC) hottest = std::max(hottest, c);
+    QVERIFY(hottest >= dry);
+    int on = 0, off = 0;
+    for (const auto& e : rec.events) on += e.kind == "irrigation_on", off += e.kind == "irrigation_off";
+    QCOMPARE(on, 1);
+    QCOMPARE(off, 1);
+    QVERIFY(std::count(rec.temperature.irrigation.begin(), rec.temperature.irrigation.end(), 1) > 100);
   }
 
   void theHapticDeviceFeelsTheWallAndItsLossStopsTheDrill() {

@@ -91,12 +91,14 @@ class TestDevicesKeyboard : public QObject {
     key(&view, QEvent::KeyPress, Qt::Key_BracketRight);
     key(&view, QEvent::KeyPress, Qt::Key_B);
     key(&view, QEvent::KeyPress, Qt::Key_Plus, Qt::ShiftModifier);
-    QCOMPARE(actions.count(), 5);
+    key(&view, QEvent::KeyPress, Qt::Key_I);
+    QCOMPARE(actions.count(), 6);
     QCOMPARE(actions.at(0).at(0).value<DeviceAction>(), DeviceAction::DrillToggle);
     QCOMPARE(actions.at(1).at(0).value<DeviceAction>(), DeviceAction::BurrPrevious);
     QCOMPARE(actions.at(2).at(0).value<DeviceAction>(), DeviceAction::BurrNext);
     QCOMPARE(actions.at(3).at(0).value<DeviceAction>(), DeviceAction::BurrTypeToggle);
     QCOMPARE(actions.at(4).at(0).value<DeviceAction>(), DeviceAction::BurrNext);
+    QCOMPARE(actions.at(5).at(0).value<DeviceAction>(), DeviceAction::IrrigationToggle);
   }
 
   void shortcutsAndOtherKeysPassThrough() {

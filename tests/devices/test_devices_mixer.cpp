@@ -376,6 +376,21 @@ class TestDevicesMixer : public QObject {
     QVERIFY(burr.at(3).at(0).value<sim::Burr>().type == sim::BurrType::Diamond);
   }
 
+  void theIrrigationActionTogglesWhatTheSimulationReads() {
+    sim::LatestValue<sim::DrillInput> out;
+    InputMixer mixer(&out);
+    FakeDevice keys(QStringLiteral("k"), DeviceKind::Keyboard, kMotion);
+    mixer.addDevice(&keys);
+    QSignalSpy changed(&mixer, &InputMixer::irrigationChanged);
+    keys.press(DeviceAction::IrrigationToggle);
+    QVERIFY(mixer.irrigation());
+    QVERIFY(out.read().irrigation);
+    mixer.setIrrigation(true);  // no change, no signal
+    keys.press(DeviceAction::IrrigationToggle);
+    QVERIFY(!out.read().irrigation);
+    QCOMPARE(changed.count(), 2);
+  }
+
   void timerPollsDevices() {
     sim::LatestValue<sim::DrillInput> out;
     InputMixer mixer(&out);
