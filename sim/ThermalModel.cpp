@@ -6,7 +6,7 @@
 namespace fivrs::sim {
 
 namespace {
-constexpr float kWarmRise = 1e-3f;  // °C: a cell this close to body temperature is left alone
+constexpr float kWarmRise = 1e-2f;  // °C: a cell this close to body temperature is left alone
 }
 
 ThermalModel::ThermalModel(const MaterialGrid& grid, const ThermalParameters& params, std::size_t maxStructures)
@@ -51,108 +51,143 @@ void ThermalModel::advance(double dt, const Vec3& burrGrid, double radiusMm, dou
   const double power = params_.heatPerNewtonW * std::max(0.0, cuttingForceN) * std::clamp(speed, 0.0, 1.0) *
                        (irrigation ? params_.irrigatedHeatFactor : 1.0);
   energyJ_ += power * dt;
-  pending_ += dt;
-  while (pending_ >= params_.stepS) {
+  const int slabs = int(std::lround(params_.stepS / dt));
+  if (slabs >= 2) {  // haptic ticks: a slab of the step per tick
+    if (phase_ == 0) beginStep(burrGrid, radiusMm, irrigation);
+    const int computed = conductSlab(phase_, slabs);
+    // The rows before the last one computed are read by no later slab: they take their new
+    // temperatures now (the last one is still the next slab's neighbour).
+    settleRows(computed - 1);
+    if (++phase_ >= slabs) {
+      phase_ = 0;
+      settleRows(boxHi_[2] + 1);
+      finishStep();
+    }
+    return;
+  }
+  pending_ += dt;  // coarse ticks: whole steps
+  while (pending_ >= params_.stepS - 1e-12) {
     pending_ -= params_.stepS;
-    step(burrGrid, radiusMm, energyJ_ / params_.stepS, irrigation);
-    energyJ_ = 0.0;
+    beginStep(burrGrid, radiusMm, irrigation);
+    conductSlab(0, 1);
+    settleRows(boxHi_[2] + 1);
+    finishStep();
   }
 }
 
-void ThermalModel::step(const Vec3& burr, double radiusMm, double powerW, bool irrigation) {
-  const double dt = params_.stepS;
-  // Cells around the burr: those heated (centre within r + 1 mm) and those irrigated (within
-  // 2 mm of the burr surface).
-  const double heatReach = radiusMm + 1.0, coolReach = radiusMm + 2.0;
-  Index3 lo, hi;
-  for (int a = 0; a < 3; ++a) {
-    // Cell a's centre sits at (a * n + (n - 1) / 2) voxels, i.e. (a + 0.5) * cell - voxel / 2 mm.
-    const double offset = 0.5 * cellMm_[a] - 0.5 * cellMm_[a] / cellVoxels_[a];
-    lo[a] = std::max(0, int(std::floor((burr[a] - coolReach - offset) / cellMm_[a])));
-    hi[a] = std::min(dims_[a] - 1, int(std::ceil((burr[a] + coolReach - offset) / cellMm_[a])));
+bool ThermalModel::nearBurr(int a, int b, int c, double reachMm) const {
+  // Cell c's centre along an axis sits at (c * n + (n - 1) / 2) voxels, i.e. (c + 0.5) * cell - voxel / 2.
+  const int cell[3] = {a, b, c};
+  double d2 = 0;
+  for (int q = 0; q < 3; ++q) {
+    const double centre = (cell[q] + 0.5) * cellMm_[q] - 0.5 * cellMm_[q] / cellVoxels_[q];
+    d2 += (centre - stepBurr_[q]) * (centre - stepBurr_[q]);
   }
-  auto centre = [&](int a, int c) { return (c + 0.5) * cellMm_[a] - 0.5 * cellMm_[a] / cellVoxels_[a]; };
-  auto distance2 = [&](int a, int b, int c) {
-    const double x = centre(0, a) - burr[0], y = centre(1, b) - burr[1], z = centre(2, c) - burr[2];
-    return x * x + y * y + z * z;
-  };
-  const bool nearGrid = lo[0] <= hi[0] && lo[1] <= hi[1] && lo[2] <= hi[2];
-  int heated = 0;
-  if (nearGrid && powerW > 0)
-    for (int c = lo[2]; c <= hi[2]; ++c)
-      for (int b = lo[1]; b <= hi[1]; ++b)
-        for (int a = lo[0]; a <= hi[0]; ++a) heated += distance2(a, b, c) <= heatReach * heatReach;
-  if (heated > 0) {
-    const float rise = float(powerW * dt / (heated * params_.heatCapacityJPerMm3K * cellVolume_));
-    for (int c = lo[2]; c <= hi[2]; ++c)
-      for (int b = lo[1]; b <= hi[1]; ++b)
-        for (int a = lo[0]; a <= hi[0]; ++a)
-          if (distance2(a, b, c) <= heatReach * heatReach) rise_[index(a, b, c)] += rise;
-    if (warmHi_[0] < warmLo_[0]) {
-      warmLo_ = lo;
-      warmHi_ = hi;
-    } else {
-      for (int a = 0; a < 3; ++a) warmLo_[a] = std::min(warmLo_[a], lo[a]), warmHi_[a] = std::max(warmHi_[a], hi[a]);
-    }
-  }
-  if (warmHi_[0] < warmLo_[0]) {  // nothing warm anywhere
-    burrRise_ = 0.0;
-    updateStructures();
-    return;
-  }
+  return d2 <= reachMm * reachMm;
+}
 
-  // Conduction, irrigation and ambient cooling over the warm box and one cell around it.
-  Index3 blo, bhi;
-  for (int a = 0; a < 3; ++a) blo[a] = std::max(0, warmLo_[a] - 1), bhi[a] = std::min(dims_[a] - 1, warmHi_[a] + 1);
+void ThermalModel::beginStep(const Vec3& burr, double radiusMm, bool irrigation) {
+  stepBurr_ = burr;
+  stepRadius_ = radiusMm;
+  stepIrrigation_ = irrigation;
+  // The warm cells and one around them, plus those the burr heats or irrigates this step.
+  const double reach = radiusMm + 2.0;
+  Index3 lo = warmLo_, hi = warmHi_;
+  for (int q = 0; q < 3; ++q) {
+    const double offset = 0.5 * cellMm_[q] - 0.5 * cellMm_[q] / cellVoxels_[q];
+    const int blo = std::max(0, int(std::floor((burr[q] - reach - offset) / cellMm_[q])));
+    const int bhi = std::min(dims_[q] - 1, int(std::ceil((burr[q] + reach - offset) / cellMm_[q])));
+    if (warmHi_[0] < warmLo_[0]) lo[q] = blo, hi[q] = bhi;  // nothing warm: the burr's box only
+    else lo[q] = std::min(lo[q] - 1, blo), hi[q] = std::max(hi[q] + 1, bhi);
+    boxLo_[q] = std::max(0, lo[q]);
+    boxHi_[q] = std::min(dims_[q] - 1, hi[q]);
+    burrLo_[q] = blo;
+    burrHi_[q] = bhi;
+  }
+  settledTo_ = boxLo_[2];
+  nextWarmLo_ = dims_;
+  nextWarmHi_ = {-1, -1, -1};
+  std::fill(structureRise_.begin(), structureRise_.end(), 0.0);
+}
+
+void ThermalModel::noteWarm(int a, int b, int c, std::size_t v) {
+  if (rise_[v] <= kWarmRise) return;
+  nextWarmLo_ = {std::min(nextWarmLo_[0], a), std::min(nextWarmLo_[1], b), std::min(nextWarmLo_[2], c)};
+  nextWarmHi_ = {std::max(nextWarmHi_[0], a), std::max(nextWarmHi_[1], b), std::max(nextWarmHi_[2], c)};
+  for (uint16_t m = structureMask_[v]; m; m &= uint16_t(m - 1)) {
+    double& hottest = structureRise_[std::size_t(__builtin_ctz(m))];
+    hottest = std::max(hottest, double(rise_[v]));
+  }
+}
+
+void ThermalModel::settleRows(int end) {
+  if (boxHi_[0] < boxLo_[0] || boxHi_[1] < boxLo_[1] || boxHi_[2] < boxLo_[2]) return;
+  for (; settledTo_ < end; ++settledTo_) {
+    const int c = settledTo_;
+    for (int b = boxLo_[1]; b <= boxHi_[1]; ++b)
+      for (int a = boxLo_[0]; a <= boxHi_[0]; ++a) {
+        const std::size_t v = index(a, b, c);
+        rise_[v] = next_[v];
+        noteWarm(a, b, c, v);
+      }
+  }
+}
+
+int ThermalModel::conductSlab(int k, int n) {
+  if (boxHi_[0] < boxLo_[0] || boxHi_[1] < boxLo_[1] || boxHi_[2] < boxLo_[2]) return 0;
+  const double dt = params_.stepS;
   const double kx = params_.diffusivityMm2PerS * dt / (cellMm_[0] * cellMm_[0]);
   const double ky = params_.diffusivityMm2PerS * dt / (cellMm_[1] * cellMm_[1]);
   const double kz = params_.diffusivityMm2PerS * dt / (cellMm_[2] * cellMm_[2]);
   const double ambient = dt / params_.ambientTauS, irrigated = dt / params_.irrigationTauS;
+  const double coolReach = stepRadius_ + 2.0;
   const std::size_t sx = 1, sy = std::size_t(dims_[0]), sz = std::size_t(dims_[0]) * dims_[1];
-  for (int c = blo[2]; c <= bhi[2]; ++c)
-    for (int b = blo[1]; b <= bhi[1]; ++b)
-      for (int a = blo[0]; a <= bhi[0]; ++a) {
+  const int depth = boxHi_[2] - boxLo_[2] + 1;
+  const int c0 = boxLo_[2] + depth * k / n, c1 = boxLo_[2] + depth * (k + 1) / n;
+  for (int c = c0; c < c1; ++c)
+    for (int b = boxLo_[1]; b <= boxHi_[1]; ++b)
+      for (int a = boxLo_[0]; a <= boxHi_[0]; ++a) {
         const std::size_t v = index(a, b, c);
         const double t = rise_[v];
         // Beyond the anatomy's grid the tissue is at body temperature.
         const double xm = a > 0 ? rise_[v - sx] : 0.0, xp = a + 1 < dims_[0] ? rise_[v + sx] : 0.0;
         const double ym = b > 0 ? rise_[v - sy] : 0.0, yp = b + 1 < dims_[1] ? rise_[v + sy] : 0.0;
         const double zm = c > 0 ? rise_[v - sz] : 0.0, zp = c + 1 < dims_[2] ? rise_[v + sz] : 0.0;
-        double n = t + kx * (xm + xp - 2 * t) + ky * (ym + yp - 2 * t) + kz * (zm + zp - 2 * t) - ambient * t;
-        if (irrigation && distance2(a, b, c) <= coolReach * coolReach) n -= irrigated * t;
-        next_[v] = float(n);
+        double next = t + kx * (xm + xp - 2 * t) + ky * (ym + yp - 2 * t) + kz * (zm + zp - 2 * t) - ambient * t;
+        if (stepIrrigation_ && t > 0 && a >= burrLo_[0] && a <= burrHi_[0] && b >= burrLo_[1] && b <= burrHi_[1] &&
+            c >= burrLo_[2] && c <= burrHi_[2] && nearBurr(a, b, c, coolReach))
+          next -= irrigated * t;
+        next_[v] = float(next);
       }
-  Index3 wlo{dims_[0], dims_[1], dims_[2]}, whi{-1, -1, -1};
-  double burrRise = 0.0;
-  for (int c = blo[2]; c <= bhi[2]; ++c)
-    for (int b = blo[1]; b <= bhi[1]; ++b)
-      for (int a = blo[0]; a <= bhi[0]; ++a) {
-        const std::size_t v = index(a, b, c);
-        rise_[v] = next_[v];
-        if (rise_[v] > kWarmRise) {
-          wlo = {std::min(wlo[0], a), std::min(wlo[1], b), std::min(wlo[2], c)};
-          whi = {std::max(whi[0], a), std::max(whi[1], b), std::max(whi[2], c)};
-        }
-        if (nearGrid && distance2(a, b, c) <= heatReach * heatReach) burrRise = std::max(burrRise, double(rise_[v]));
-      }
-  warmLo_ = wlo;
-  warmHi_ = whi;
-  burrRise_ = burrRise;
-  updateStructures();
+  return c1;
 }
 
-void ThermalModel::updateStructures() {
-  std::fill(structureRise_.begin(), structureRise_.end(), 0.0);
-  if (!structureSegments_.empty() && warmHi_[0] >= warmLo_[0])
-    for (int c = warmLo_[2]; c <= warmHi_[2]; ++c)
-      for (int b = warmLo_[1]; b <= warmHi_[1]; ++b)
-        for (int a = warmLo_[0]; a <= warmHi_[0]; ++a) {
-          const std::size_t v = index(a, b, c);
-          for (uint16_t m = structureMask_[v]; m; m &= uint16_t(m - 1)) {
-            const int t = __builtin_ctz(m);
-            structureRise_[std::size_t(t)] = std::max(structureRise_[std::size_t(t)], double(rise_[v]));
-          }
-        }
+void ThermalModel::finishStep() {
+  burrRise_ = 0.0;
+  // The step's friction heat, spread over the cells within r + 1 mm of the burr centre (inside
+  // the burr's own box; none when the burr is outside the anatomy).
+  const double heatReach = stepRadius_ + 1.0;
+  int heated = 0;
+  for (int c = burrLo_[2]; c <= burrHi_[2]; ++c)
+    for (int b = burrLo_[1]; b <= burrHi_[1]; ++b)
+      for (int a = burrLo_[0]; a <= burrHi_[0]; ++a) heated += nearBurr(a, b, c, heatReach);
+  const float rise = heated > 0 ? float(energyJ_ / (heated * params_.heatCapacityJPerMm3K * cellVolume_)) : 0.f;
+  energyJ_ = 0.0;
+  for (int c = burrLo_[2]; c <= burrHi_[2]; ++c)
+    for (int b = burrLo_[1]; b <= burrHi_[1]; ++b)
+      for (int a = burrLo_[0]; a <= burrHi_[0]; ++a) {
+        if (!nearBurr(a, b, c, heatReach)) continue;
+        const std::size_t v = index(a, b, c);
+        rise_[v] += rise;
+        noteWarm(a, b, c, v);
+        burrRise_ = std::max(burrRise_, double(rise_[v]));
+      }
+  warmLo_ = nextWarmLo_;
+  warmHi_ = nextWarmHi_;
+  updateWarnings();
+}
+
+void ThermalModel::updateWarnings() {
   for (std::size_t t = 0; t < structureSegments_.size(); ++t) {
     const double c = structureC(t);
     if (c >= params_.warningC) {

@@ -19,8 +19,9 @@
 // minute, Eriksson and Albrektsson 1983) for warningHoldS (1 s), until it cools below warningC
 // minus 0.5 °C.
 //
-// Updated every 10 ms of simulation time over the box of cells that are warm (above 0.01 °C) or
-// near the burr, so its cost follows where the drilling has been, not the anatomy's size.
+// Updated every 50 ms of simulation time over the box of cells that are warm (above 0.01 °C) or
+// near the burr, so its cost follows where the drilling has been, not the anatomy's size; at the
+// haptic rate each tick does a fiftieth of that step (fivrs-bench thermal_tick_p99_us_512).
 #include <cstdint>
 #include <vector>
 
@@ -61,8 +62,17 @@ class ThermalModel {
 
  private:
   std::size_t index(int a, int b, int c) const { return (std::size_t(c) * dims_[1] + b) * dims_[0] + a; }
-  void step(const Vec3& burrGrid, double radiusMm, double powerW, bool irrigation);
-  void updateStructures();
+  // One step in parts, so that a haptic tick of 1 ms does a fiftieth of the conduction of a
+  // 50 ms step (slab k of n along the cells' third axis) rather than all of it in one tick:
+  // begin fixes the box and the burr, each slab reads the step's starting temperatures only, and
+  // finish takes the new ones, puts in the step's heat and finds the warm box again.
+  void beginStep(const Vec3& burrGrid, double radiusMm, bool irrigation);
+  int conductSlab(int k, int n);  // returns the row after the slab
+  void settleRows(int end);        // rows up to `end` take their new temperatures
+  void finishStep();
+  void noteWarm(int a, int b, int c, std::size_t v);  // grows the next warm box, structure maxima
+  bool nearBurr(int a, int b, int c, double reachMm) const;
+  void updateWarnings();
 
   ThermalParameters params_;
   int cellVoxels_[3] = {1, 1, 1};
@@ -76,8 +86,16 @@ class ThermalModel {
   std::vector<uint8_t> warning_;
   std::vector<int> entered_, left_;
   Index3 warmLo_{0, 0, 0}, warmHi_{-1, -1, -1};  // inclusive box of warm cells (empty: hi < lo)
-  double pending_ = 0.0;   // simulation time not yet stepped
+  double pending_ = 0.0;   // simulation time not yet stepped (ticks of a step or more)
   double energyJ_ = 0.0;   // heat gathered since the last step
+  int phase_ = 0;          // slabs of the current step done (ticks shorter than a step)
+  Index3 boxLo_{0, 0, 0}, boxHi_{-1, -1, -1};    // the current step's cells
+  Index3 burrLo_{0, 0, 0}, burrHi_{-1, -1, -1};  // within its reach of the burr (may be empty)
+  Index3 nextWarmLo_{0, 0, 0}, nextWarmHi_{-1, -1, -1};
+  int settledTo_ = 0;  // the box's rows below this have their new temperatures
+  Vec3 stepBurr_{0, 0, 0};
+  double stepRadius_ = 0.0;
+  bool stepIrrigation_ = false;
   double burrRise_ = 0.0;
 };
 

@@ -14,7 +14,7 @@ struct ThermalParameters {
   double warningC = 45.0;
   double warningHoldS = 1.0;
   double warningHysteresisC = 0.5;
-  double stepS = 0.01;
+  double stepS = 0.05;  // conduction step (stable far beyond: alpha dt / h^2 = 0.015)
 };
 
 }  // namespace fivrs::sim

@@ -110,6 +110,23 @@ class TestThermalModel : public QObject {
              qPrintable(QString("%1, %2, %3").arg(left).arg(right).arg(up)));
   }
 
+  void aStepSpreadOverHapticTicksIsTheWholeStep() {
+    // 50 ticks of 1 ms each conduct a slab of the 50 ms step; one call of 50 ms does it at once.
+    auto block = test::makeBlock(12.0, 0.25);
+    const MaterialGrid grid(*block);
+    ThermalModel ticks(grid), steps(grid);
+    for (int n = 0; n < 40; ++n) {
+      const Vec3 burr{4.0 + 0.05 * n, 6.0, 6.0};
+      for (int t = 0; t < 50; ++t) ticks.advance(0.001, burr, 2.0, 1.0, 1.0, n > 20);
+      steps.advance(0.05, burr, 2.0, 1.0, 1.0, n > 20);
+    }
+    const Index3& d = ticks.cellDims();
+    for (int c = 0; c < d[2]; ++c)
+      for (int b = 0; b < d[1]; ++b)
+        for (int a = 0; a < d[0]; ++a) QCOMPARE(ticks.riseAt(a, b, c), steps.riseAt(a, b, c));
+    QVERIFY(ticks.burrC() > 37.5);
+  }
+
   void heatRisesDryAndStaysBoundedUnderIrrigation() {
     auto block = test::makeBlock(16.0, 0.4);
     const HeatRun dry = pushInto(block, 10.0, false), wet = pushInto(block, 10.0, true);
