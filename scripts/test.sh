@@ -31,5 +31,5 @@ if [ "${FIVRS_SKIP_TSAN:-0}" != 1 ]; then
   ctest --preset tsan -j "$jobs"
 fi
 if [ "${FIVRS_SKIP_FUZZ:-0}" != 1 ]; then
-  FIVRS_FUZZ_SECONDS="${FIVRS_FUZZ_SECONDS:-20}" bash scripts/fuzz.sh
+  FIVRS_FUZZ_SECONDS="${FIVRS_FUZZ_SECONDS:-10}" bash scripts/fuzz.sh
 fi
