@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "CliCapture.h"
 #include "app/cli/DrillCommand.h"
 #include "ImageCompare.h"
 #include "app/cli/MetricsCommand.h"
@@ -24,23 +25,8 @@
 
 namespace {
 
-struct Run {
-  int rc = -1;
-  std::string out, err;
-};
-
-template <typename F> Run capture(F&& command) {
-  std::ostringstream out, err;
-  std::streambuf* o = std::cout.rdbuf(out.rdbuf());
-  std::streambuf* e = std::cerr.rdbuf(err.rdbuf());
-  Run r;
-  r.rc = command();
-  std::cout.rdbuf(o);
-  std::cerr.rdbuf(e);
-  r.out = out.str();
-  r.err = err.str();
-  return r;
-}
+using Run = fivrs::test::CliRun;
+template <typename F> Run capture(F&& command) { return fivrs::test::captureCli(std::forward<F>(command)); }
 
 std::string sha(const std::string& path) {
   const fivrs::LoadResult r = fivrs::loadDataSource(path);

@@ -18,6 +18,7 @@
 
 #include "../sim/DrillFixtures.h"
 #include "ReplayFixtures.h"
+#include "CliCapture.h"
 #include "app/cli/DrillCommand.h"
 #include "app/cli/MetricsCommand.h"
 #include "app/cli/ReferenceCommand.h"
@@ -30,23 +31,8 @@ using namespace fivrs;
 
 namespace {
 
-struct Run {
-  int rc = -1;
-  std::string out, err;
-};
-
-template <typename F> Run capture(F&& command) {
-  std::ostringstream out, err;
-  std::streambuf* o = std::cout.rdbuf(out.rdbuf());
-  std::streambuf* e = std::cerr.rdbuf(err.rdbuf());
-  Run r;
-  r.rc = command();
-  std::cout.rdbuf(o);
-  std::cerr.rdbuf(e);
-  r.out = out.str();
-  r.err = err.str();
-  return r;
-}
+using Run = fivrs::test::CliRun;
+template <typename F> Run capture(F&& command) { return fivrs::test::captureCli(std::forward<F>(command)); }
 
 // A 2 mm burr along +x through the face x = 0 at (y, z), and out again.
 std::string strokeAt(double y, double z, double fromX, double toX) {

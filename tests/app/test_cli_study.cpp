@@ -18,6 +18,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "CliCapture.h"
 #include "app/cli/DrillCommand.h"
 #include "app/cli/MetricsCommand.h"
 #include "app/cli/StudyCommand.h"
@@ -26,27 +27,8 @@
 
 namespace {
 
-struct Run {
-  int rc = -1;
-  std::string out, err;
-};
-
-template <typename F> Run capture(F&& command) {
-  std::ostringstream out, err;
-  std::streambuf* o = std::cout.rdbuf(out.rdbuf());
-  std::streambuf* e = std::cerr.rdbuf(err.rdbuf());
-  Run r;
-  try {
-    r.rc = command();
-  } catch (const std::exception& ex) {
-    r.err = ex.what();
-  }
-  std::cout.rdbuf(o);
-  std::cerr.rdbuf(e);
-  r.out = out.str();
-  r.err += err.str();
-  return r;
-}
+using Run = fivrs::test::CliRun;
+template <typename F> Run capture(F&& command) { return fivrs::test::captureCli(std::forward<F>(command)); }
 
 // RFC 4180 records (quoted fields may hold commas, quotes and line breaks).
 std::vector<std::vector<std::string>> parseCsv(const std::string& text) {
