@@ -70,6 +70,7 @@ QString KeyboardMouseDevice::helpText() {
             "  [ or -         smaller burr\n"
             "  ] or +         larger burr\n"
             "  B              cutting / diamond burr\n"
+            "  I              irrigation on / off (cools the bone)\n"
             "  Ctrl + wheel   advance / retract the burr along its axis\n"
             "With a foot pedal attached, the pedal alone runs the drill. If the pedal or the haptic\n"
             "device is unplugged the drill stops and stays off until you turn it on again.");

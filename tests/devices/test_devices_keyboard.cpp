@@ -150,7 +150,7 @@ class TestDevicesKeyboard : public QObject {
 
   void helpListsTheBindings() {
     const QString help = KeyboardMouseDevice::helpText();
-    for (const char* s : {"W / S", "A / D", "Q / E", "Arrow keys", "Space", "[", "]", "B", "C", "Shift", "wheel"})
+    for (const char* s : {"W / S", "A / D", "Q / E", "Arrow keys", "Space", "[", "]", "B", "C", "Shift", "wheel", "irrigation"})
       QVERIFY2(help.contains(QLatin1String(s)), s);
   }
 };
