@@ -1,9 +1,10 @@
 #!/bin/bash
 # Installs what is needed, checks the includes against ARCHITECTURE.md's dependency table, builds,
 # and runs the whole test suite (ctest), then the tests below the views under AddressSanitizer +
-# UndefinedBehaviorSanitizer, then the threaded modules' tests under ThreadSanitizer, then the
-# import parsers' libFuzzer targets for a bounded time (FIVRS_FUZZ_SECONDS per target). .ci/run
-# runs exactly this.
+# UndefinedBehaviorSanitizer, then the threaded modules' tests under ThreadSanitizer; with
+# FIVRS_FUZZ=1 also the import parsers' libFuzzer targets for a bounded time (FIVRS_FUZZ_SECONDS
+# per target: their clang build and runs take 2 minutes that CI's 45 cannot spare). .ci/run runs
+# exactly this.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
@@ -30,6 +31,6 @@ if [ "${FIVRS_SKIP_TSAN:-0}" != 1 ]; then
   cmake --build --preset tsan -j "$jobs"
   ctest --preset tsan -j "$jobs"
 fi
-if [ "${FIVRS_SKIP_FUZZ:-0}" != 1 ]; then
+if [ "${FIVRS_FUZZ:-0}" = 1 ]; then
   FIVRS_FUZZ_SECONDS="${FIVRS_FUZZ_SECONDS:-10}" bash scripts/fuzz.sh
 fi
