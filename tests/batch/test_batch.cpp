@@ -16,6 +16,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "../app/CliCapture.h"
 #include "app/cli/BatchCommand.h"
 #include "batch/BatchJobs.h"
 #include "batch/Process.h"
@@ -26,26 +27,10 @@
 
 namespace {
 
-struct Run {
-  int rc = -1;
-  std::string out, err;
-};
+using Run = fivrs::test::CliRun;
 
 Run batch(const std::vector<std::string>& args) {
-  std::ostringstream out, err;
-  std::streambuf* o = std::cout.rdbuf(out.rdbuf());
-  std::streambuf* e = std::cerr.rdbuf(err.rdbuf());
-  Run r;
-  try {
-    r.rc = runBatchWith(args, FIVRS_CLI);
-  } catch (const std::exception& ex) {
-    r.err = ex.what();
-  }
-  std::cout.rdbuf(o);
-  std::cerr.rdbuf(e);
-  r.out = out.str();
-  r.err += err.str();
-  return r;
+  return fivrs::test::captureCli([&] { return runBatchWith(args, FIVRS_CLI); });
 }
 
 std::string bytes(const QString& path) {
